@@ -1,0 +1,33 @@
+"""Exceptions raised by screwdyn."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["SolverError"]
+
+
+class SolverError(RuntimeError):
+    """An integration or nonlinear solve failed.
+
+    Attributes
+    ----------
+    time : float
+        Simulated time (s) at which the solver gave up.
+    state : numpy.ndarray
+        The state at that time: ``[x, y, z, theta, phi, vx, vy, vz, vtheta, vphi]`` (SI).
+    reason : str
+        Why it failed, in words.
+    partial : object or None
+        The results computed up to ``time`` (a :class:`screwdyn.Run`), when available.
+    """
+
+    def __init__(self, reason: str, time: float = float("nan"), state: Any = None,
+                 partial: Any = None) -> None:
+        self.reason = reason
+        self.time = float(time)
+        self.state = np.asarray(state if state is not None else [], dtype=float)
+        self.partial = partial
+        super().__init__(f"solver failed at t = {self.time:.9g} s: {reason}")

@@ -1,4 +1,220 @@
 // Bindings of the rotor, the loads and the rotor system.
 #include "pybind11.hpp"
 
-void bind_rotor_system(py::module_& m) { (void)m; }
+#include <csignal>
+
+#include "screwdyn/errors.hpp"
+#include "screwdyn/linear_support.hpp"
+#include "screwdyn/loads.hpp"
+#include "screwdyn/rotor_system.hpp"
+
+using namespace screwdyn;
+
+namespace {
+
+Vec5 vec5(const Eigen::Ref<const Eigen::VectorXd>& v, const char* name) {
+  if (v.size() != 5)
+    throw InvalidArgument(std::string(name) + " must have shape (5,), got (" +
+                          std::to_string(v.size()) + ",)");
+  return Vec5(v);
+}
+
+py::dict stats_dict(const SimulationStats& s) {
+  py::dict d;
+  d["steps"] = s.steps;
+  d["rhs_evals"] = s.rhs_evals;
+  d["jacobian_evals"] = s.jacobian_evals;
+  d["iterations"] = s.nonlinear_iterations;
+  d["nonlinear_failures"] = s.nonlinear_failures;
+  d["error_test_failures"] = s.error_test_failures;
+  d["max_iterations_in_step"] = s.max_iterations_in_step;
+  d["wall_time"] = s.wall_time;
+  return d;
+}
+
+}  // namespace
+
+void bind_rotor_system(py::module_& m) {
+  py::class_<LinearSupport, Bearing, std::shared_ptr<LinearSupport>>(
+      m, "LinearSupport", "Linear elastic support: loads = -K d, K a symmetric 5x5 (N/m, N m/rad).")
+      .def(py::init([](const Eigen::Ref<const Eigen::MatrixXd>& k) {
+             if (k.rows() != 5 || k.cols() != 5)
+               throw InvalidArgument("stiffness must have shape (5, 5), got (" +
+                                     std::to_string(k.rows()) + ", " + std::to_string(k.cols()) +
+                                     ")");
+             return std::make_shared<LinearSupport>(Mat5(k));
+           }),
+           py::arg("stiffness"))
+      .def_property_readonly("matrix", [](const LinearSupport& s) { return Eigen::MatrixXd(s.matrix()); })
+      .def(py::pickle([](const LinearSupport& s) { return py::make_tuple(Eigen::MatrixXd(s.matrix())); },
+                      [](py::tuple t) {
+                        return std::make_shared<LinearSupport>(Mat5(t[0].cast<Eigen::MatrixXd>()));
+                      }));
+
+  py::class_<Load, std::shared_ptr<Load>>(m, "Load")
+      .def("at", [](const Load& l, double t) { return Eigen::VectorXd(l.at(t)); }, py::arg("t"),
+           "Load [fx, fy, fz, mx, my] at time t (s).")
+      .def("mean", [](const Load& l) { return Eigen::VectorXd(l.mean()); })
+      .def("discontinuities", [](const Load& l, double t0, double t1) {
+        std::vector<double> out;
+        l.discontinuities(t0, t1, out);
+        return out;
+      });
+  py::class_<ConstantLoad, Load, std::shared_ptr<ConstantLoad>>(m, "ConstantLoad")
+      .def(py::init([](const Eigen::Ref<const Eigen::VectorXd>& f) {
+             return std::make_shared<ConstantLoad>(vec5(f, "f5"));
+           }),
+           py::arg("f5"))
+      .def_property_readonly("value", [](const ConstantLoad& l) { return Eigen::VectorXd(l.value()); });
+  py::class_<PulseLoad, Load, std::shared_ptr<PulseLoad>>(m, "PulseLoad")
+      .def(py::init([](const Eigen::Ref<const Eigen::VectorXd>& f, double duration, double start) {
+             return std::make_shared<PulseLoad>(vec5(f, "f5"), duration, start);
+           }),
+           py::arg("f5"), py::arg("duration"), py::arg("start") = 0.0)
+      .def_property_readonly("value", [](const PulseLoad& l) { return Eigen::VectorXd(l.value()); })
+      .def_property_readonly("duration", &PulseLoad::duration)
+      .def_property_readonly("start", &PulseLoad::start);
+  py::class_<PeriodicLoad, Load, std::shared_ptr<PeriodicLoad>>(m, "PeriodicLoad")
+      .def(py::init([](std::vector<double> angle, const Eigen::Ref<const Eigen::MatrixXd>& table,
+                       double speed, double period, double phase) {
+             if (table.cols() != 5)
+               throw InvalidArgument("table must have shape (n, 5), got (" +
+                                     std::to_string(table.rows()) + ", " +
+                                     std::to_string(table.cols()) + ")");
+             return std::make_shared<PeriodicLoad>(std::move(angle),
+                                                   Eigen::Matrix<double, Eigen::Dynamic, 5>(table),
+                                                   speed, period, phase);
+           }),
+           py::arg("angle"), py::arg("table"), py::arg("speed"), py::arg("period"),
+           py::arg("phase") = 0.0)
+      .def_property_readonly("angle", &PeriodicLoad::angle)
+      .def_property_readonly("table", [](const PeriodicLoad& l) { return Eigen::MatrixXd(l.table()); })
+      .def_property_readonly("speed", &PeriodicLoad::speed)
+      .def_property_readonly("period", &PeriodicLoad::period)
+      .def_property_readonly("phase", &PeriodicLoad::phase);
+  py::class_<SumLoad, Load, std::shared_ptr<SumLoad>>(m, "SumLoad")
+      .def(py::init<std::vector<LoadPtr>>(), py::arg("parts"))
+      .def_property_readonly("parts", &SumLoad::parts);
+
+  py::class_<RotorSystem, std::shared_ptr<RotorSystem>>(m, "RotorSystem")
+      .def(py::init([](double mass, double inertia, double polar_inertia, double speed,
+                       std::vector<std::tuple<BearingPtr, double, double>> supports,
+                       double load_position) {
+             std::vector<Support> s;
+             for (auto& [b, z, c] : supports) s.push_back(Support{b, z, c});
+             return std::make_shared<RotorSystem>(Rotor(mass, inertia, polar_inertia), speed,
+                                                  std::move(s), load_position);
+           }),
+           py::arg("mass"), py::arg("inertia"), py::arg("polar_inertia"), py::arg("speed"),
+           py::arg("supports"), py::arg("load_position"))
+      .def_property_readonly("speed", &RotorSystem::speed)
+      .def_property_readonly("load_position", &RotorSystem::load_position)
+      .def("cage_angle", &RotorSystem::cage_angle, py::arg("support"), py::arg("t"))
+      .def("mass_matrix", [](const RotorSystem& s) { return Eigen::MatrixXd(s.mass_matrix()); })
+      .def("gyroscopic_matrix",
+           [](const RotorSystem& s, double w) { return Eigen::MatrixXd(s.gyroscopic_matrix(w)); },
+           py::arg("speed"))
+      .def("stiffness_matrix",
+           [](const RotorSystem& s, const Eigen::Ref<const Eigen::VectorXd>& q, double t) {
+             return Eigen::MatrixXd(s.stiffness_matrix(vec5(q, "q"), t));
+           },
+           py::arg("q"), py::arg("t") = 0.0)
+      .def("bearing_force",
+           [](const RotorSystem& s, double t, const Eigen::Ref<const Eigen::VectorXd>& q) {
+             std::vector<Vec5> local;
+             Vec5 f = s.bearing_force(t, vec5(q, "q"), nullptr, &local);
+             Eigen::MatrixXd l(local.size(), 5);
+             for (std::size_t k = 0; k < local.size(); ++k) l.row(k) = local[k].transpose();
+             return py::make_tuple(Eigen::VectorXd(f), l);
+           },
+           py::arg("t"), py::arg("q"))
+      .def("external_force",
+           [](const RotorSystem& s, const Eigen::Ref<const Eigen::VectorXd>& f) {
+             return Eigen::VectorXd(s.external_force(vec5(f, "f")));
+           },
+           py::arg("f"))
+      .def("energy",
+           [](const RotorSystem& s, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+              const Eigen::Ref<const Eigen::VectorXd>& v) {
+             return s.energy(t, vec5(q, "q"), vec5(v, "v"));
+           },
+           py::arg("t"), py::arg("q"), py::arg("v"))
+      .def("equilibrium",
+           [](const RotorSystem& s, const Eigen::Ref<const Eigen::VectorXd>& f, double t) {
+             py::gil_scoped_release nogil;
+             return Eigen::VectorXd(s.equilibrium(vec5(f, "load"), t));
+           },
+           py::arg("load"), py::arg("t") = 0.0)
+      .def("natural_frequencies_at",
+           [](const RotorSystem& s, const Eigen::Ref<const Eigen::VectorXd>& q, double w,
+              double t) { return s.natural_frequencies_at(vec5(q, "q"), w, t); },
+           py::arg("q"), py::arg("speed"), py::arg("t") = 0.0)
+      .def(
+          "simulate",
+          [](const RotorSystem& s, const Load& load, const std::string& method, double t_end,
+             double dt, double rtol, double atol, double tol, double tol_floor,
+             int max_iterations, int record_every, long max_steps, double wall_time_limit,
+             double max_deflection_ratio, const Eigen::Ref<const Eigen::VectorXd>& q0,
+             const Eigen::Ref<const Eigen::VectorXd>& v0, py::object progress) {
+            SimulationOptions o;
+            o.method = parse_method(method);
+            o.t_end = t_end;
+            o.dt = dt;
+            o.rtol = rtol;
+            o.atol = atol;
+            o.tol = tol;
+            o.tol_floor = tol_floor;
+            o.max_iterations = max_iterations;
+            o.record_every = record_every;
+            o.max_steps = max_steps;
+            o.wall_time_limit = wall_time_limit;
+            o.max_deflection_ratio = max_deflection_ratio;
+            o.q0 = vec5(q0, "initial_displacement");
+            o.v0 = vec5(v0, "initial_velocity");
+            bool python_error = false;
+            PollFn poll = [&](double fraction) {
+              py::gil_scoped_acquire gil;
+              if (PyErr_CheckSignals() != 0) {
+                python_error = true;
+                return false;
+              }
+              if (!progress.is_none()) {
+                try {
+                  progress(fraction);
+                } catch (py::error_already_set& e) {
+                  e.restore();
+                  python_error = true;
+                  return false;
+                }
+              }
+              return true;
+            };
+            SimulationResult r;
+            {
+              py::gil_scoped_release nogil;
+              r = s.simulate(load, o, poll);
+            }
+            if (python_error) throw py::error_already_set();
+            py::dict out;
+            const auto n = static_cast<py::ssize_t>(r.time.size());
+            out["time"] = py::array_t<double>(n, r.time.data());
+            out["displacement"] = r.displacement;
+            out["velocity"] = r.velocity;
+            py::array_t<double> bl({n, static_cast<py::ssize_t>(s.n_supports()), py::ssize_t(5)});
+            std::copy(r.bearing_loads.data(), r.bearing_loads.data() + r.bearing_loads.size(),
+                      bl.mutable_data());
+            out["bearing_loads"] = bl;
+            out["stats"] = stats_dict(r.stats);
+            out["ok"] = r.ok;
+            out["interrupted"] = r.interrupted;
+            out["failure"] = r.failure;
+            out["failure_time"] = r.failure_time;
+            out["failure_state"] = Eigen::VectorXd(r.failure_state);
+            return out;
+          },
+          py::arg("load"), py::arg("method"), py::arg("t_end"), py::arg("dt"), py::arg("rtol"),
+          py::arg("atol"), py::arg("tol"), py::arg("tol_floor"), py::arg("max_iterations"),
+          py::arg("record_every"), py::arg("max_steps"), py::arg("wall_time_limit"),
+          py::arg("max_deflection_ratio"), py::arg("initial_displacement"),
+          py::arg("initial_velocity"), py::arg("progress") = py::none());
+}

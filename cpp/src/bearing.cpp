@@ -43,6 +43,10 @@ void Bearing::element_trig(double cage_angle, ElementTrig& t) const {
   }
 }
 
+double Bearing::deflection_bound(const Vec5& d) const {
+  return d.head<2>().norm() + std::abs(d[2]) + 0.5 * dm_ * d.tail<2>().norm();
+}
+
 namespace {
 void check_call(const Vec5& disp, double cage_angle) {
   require_finite_vector("disp", disp);
@@ -216,6 +220,15 @@ double RollerBearing::max_deflection(const Vec5& d, const ElementTrig& t) const 
   return m;
 }
 
+double RollerBearing::potential_energy(const Vec5& d, const ElementTrig& t) const {
+  double e = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const double delta = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
+    if (delta > 0.0) e += K_ * std::pow(delta, 19.0 / 9.0) / (19.0 / 9.0);
+  }
+  return e;
+}
+
 // ------------------------------------------------------------------------- BallBearing
 
 BallBearing::BallBearing(int n, double D, double dm, double ri, double ro, double alpha0,
@@ -362,6 +375,20 @@ Eigen::MatrixXd BallBearing::contact_angles(const Vec5& d, double cage_angle) co
       a(j, set) = std::atan2((set == 0 ? As_ : -As_) + dz, Ac_ + dr);  // eq (29)
   }
   return a;
+}
+
+double BallBearing::potential_energy(const Vec5& d, const ElementTrig& t) const {
+  double e = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
+    const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
+    for (int set = 0; set < n_sets(); ++set) {
+      const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
+      const double delta = std::sqrt(u * u + v * v) - A_;
+      if (delta > 0.0) e += K_ * std::pow(delta, 2.5) / 2.5;
+    }
+  }
+  return e;
 }
 
 double BallBearing::max_deflection(const Vec5& d, const ElementTrig& t) const {

@@ -49,6 +49,10 @@ class Bearing {
   virtual Eigen::VectorXd element_loads(const Vec5& disp, double cage_angle) const = 0;
   // Largest normal deflection of any contact, m (for divergence checks).
   virtual double max_deflection(const Vec5& disp, const ElementTrig& trig) const = 0;
+  // Elastic energy stored in the contacts, sum K delta^(n+1)/(n+1), J.
+  virtual double potential_energy(const Vec5& disp, const ElementTrig& trig) const = 0;
+  // A cheap upper bound of max_deflection (no loop over elements).
+  virtual double deflection_bound(const Vec5& disp) const;
 
   Vec5 loads(const Vec5& disp, double cage_angle) const;
   Mat5 stiffness(const Vec5& disp, double cage_angle) const;
@@ -81,6 +85,7 @@ class RollerBearing final : public Bearing {
                 Mat5* stiffness) const override;
   Eigen::VectorXd element_loads(const Vec5& disp, double cage_angle) const override;
   double max_deflection(const Vec5& disp, const ElementTrig& trig) const override;
+  double potential_energy(const Vec5& disp, const ElementTrig& trig) const override;
 
  private:
   double l_, K_;
@@ -113,6 +118,7 @@ class BallBearing final : public Bearing {
                 Mat5* stiffness) const override;
   Eigen::VectorXd element_loads(const Vec5& disp, double cage_angle) const override;
   double max_deflection(const Vec5& disp, const ElementTrig& trig) const override;
+  double potential_energy(const Vec5& disp, const ElementTrig& trig) const override;
   // Loaded contact angle alpha_j of each element and contact set, eq (29): (Z, n_sets).
   Eigen::MatrixXd contact_angles(const Vec5& disp, double cage_angle) const;
   // Normal load of each element and contact set: (Z, n_sets).

@@ -1,0 +1,140 @@
+// The 5-DOF rigid rotor on nonlinear bearings, paper eqs (40)-(48), and its integrators.
+//
+// State at the centre of gravity: q = [x, y, z, theta, phi], v = dq/dt.  Equations of motion
+//   M q'' + G q' = sum_k T_k^T f_k(T_k q, psi_k(t)) + T_L^T f_ext(t)
+// with M = diag(m, m, m, I, I), G the gyroscopic matrix of eqs (43)-(44) (G[3,4] = Iz Omega,
+// G[4,3] = -Iz Omega), and T_z the map from the CG to a station at axial position z:
+// x_z = x + z phi, y_z = y - z theta (eqs 46-48); a load f at z contributes
+// mx = -z fy, my = z fx.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "screwdyn/bearing.hpp"
+#include "screwdyn/loads.hpp"
+#include "screwdyn/types.hpp"
+
+namespace screwdyn {
+
+struct Rotor {
+  double mass;           // kg
+  double inertia;        // transverse moment of inertia about x and y at the CG, kg m^2
+  double polar_inertia;  // about z, kg m^2
+  Rotor(double mass, double inertia, double polar_inertia);
+};
+
+struct Support {
+  BearingPtr bearing;
+  double position;  // axial position of the bearing from the CG, m (suction side positive)
+  double cage_angle0 = 0.0;  // psi_0 of element 0 at t = 0, rad
+};
+
+enum class Method { AverageAcceleration, AverageAccelerationNewton, CvodeBdf, CvodeAdams };
+Method parse_method(const std::string& name);
+std::string method_name(Method m);
+
+struct SimulationOptions {
+  Method method = Method::AverageAcceleration;
+  double t_end = 0.0;      // s
+  double dt = 1e-6;        // time step (average acceleration) / output interval (CVODE), s
+  double rtol = 1e-8;      // CVODE relative tolerance
+  double atol = 1e-12;     // CVODE absolute tolerance
+  double tol = 1e-3;       // eq (49) epsilon
+  double tol_floor = 1e-15;  // absolute floor of eq (49): |dq| <= tol |q| + tol_floor
+  int max_iterations = 50;   // per step, average acceleration
+  int record_every = 1;      // keep every k-th step (average acceleration)
+  long max_steps = 0;        // 0: unlimited (CVODE: internal steps; AA: time steps)
+  double wall_time_limit = 0.0;     // s, 0: unlimited
+  double max_deflection_ratio = 0.02;  // element deflection / element diameter that means divergence
+  Vec5 q0 = Vec5::Zero();
+  Vec5 v0 = Vec5::Zero();
+};
+
+struct SimulationStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long jacobian_evals = 0;
+  long nonlinear_iterations = 0;
+  long nonlinear_failures = 0;
+  long error_test_failures = 0;
+  int max_iterations_in_step = 0;
+  double wall_time = 0.0;
+};
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct SimulationResult {
+  std::vector<double> time;
+  RowMatrix displacement;   // (n, 5)
+  RowMatrix velocity;       // (n, 5)
+  RowMatrix bearing_loads;  // (n, 5 * n_supports): each support's own [fx, fy, fz, mx, my]
+  SimulationStats stats;
+  bool ok = true;
+  bool interrupted = false;
+  std::string failure;      // why it failed (empty when ok)
+  double failure_time = 0.0;
+  Vec10 failure_state = Vec10::Zero();
+};
+
+// Called now and then with the completed fraction in [0, 1]; return false to stop the run.
+using PollFn = std::function<bool(double)>;
+
+class RotorSystem {
+ public:
+  RotorSystem(Rotor rotor, double speed, std::vector<Support> supports, double load_position);
+
+  const Rotor& rotor() const { return rotor_; }
+  double speed() const { return speed_; }
+  const std::vector<Support>& supports() const { return supports_; }
+  double load_position() const { return load_position_; }
+  int n_supports() const { return static_cast<int>(supports_.size()); }
+
+  // Cage angle psi_0 of support k at time t (eq 35).
+  double cage_angle(int k, double t) const;
+
+  // Generalised bearing force on the rotor at the CG (sum of T_k^T f_k) and, if K is not
+  // null, the generalised stiffness -d/dq of it.  Local loads of each support into local.
+  Vec5 bearing_force(double t, const Vec5& q, Mat5* K = nullptr,
+                     std::vector<Vec5>* local = nullptr) const;
+  // Generalised external force at the CG from a load at the load position.
+  Vec5 external_force(const Vec5& f) const;
+
+  Mat5 mass_matrix() const;
+  Mat5 gyroscopic_matrix(double speed) const;
+  Mat5 gyroscopic_matrix() const { return gyroscopic_matrix(speed_); }
+  Mat5 stiffness_matrix(const Vec5& q, double t = 0.0) const;
+
+  // Kinetic + elastic energy (J); cage angles at time t.
+  double energy(double t, const Vec5& q, const Vec5& v) const;
+
+  // Static equilibrium under a load at the load position (cage angles at time t).
+  Vec5 equilibrium(const Vec5& load, double t = 0.0) const;
+
+  // Damped natural frequencies (Hz, ascending, one per mode) linearised about q at speed
+  // Omega: eigenvalues of [[0, I], [-M^-1 K, -M^-1 G]].
+  Eigen::VectorXd natural_frequencies_at(const Vec5& q, double speed, double t = 0.0) const;
+
+  SimulationResult simulate(const Load& load, const SimulationOptions& options,
+                            const PollFn& poll = PollFn()) const;
+
+ private:
+  friend class CvodeRun;
+  struct Work;
+  void check_divergence(double t, const Vec5& q, const Vec5& v, const SimulationOptions& o) const;
+  SimulationResult simulate_average_acceleration(const Load& load, const SimulationOptions& o,
+                                                 const PollFn& poll) const;
+  SimulationResult simulate_cvode(const Load& load, const SimulationOptions& o,
+                                  const PollFn& poll) const;
+
+  Rotor rotor_;
+  double speed_;
+  std::vector<Support> supports_;
+  double load_position_;
+  std::vector<double> cage_speed_;
+  Vec5 minv_;
+};
+
+}  // namespace screwdyn

@@ -1,0 +1,78 @@
+// Internals shared by the integrators of RotorSystem (not part of the public API).
+#pragma once
+
+#include <vector>
+
+#include "screwdyn/rotor_system.hpp"
+
+namespace screwdyn::detail {
+
+// Displacement at axial station z from the CG state: x + z phi, y - z theta (eqs 46-48).
+inline Vec5 station(double z, const Vec5& q) {
+  Vec5 d;
+  d << q[0] + z * q[4], q[1] - z * q[3], q[2], q[3], q[4];
+  return d;
+}
+// Generalised force at the CG of a load f acting at station z: T^T f.
+inline Vec5 station_transpose(double z, const Vec5& f) {
+  Vec5 g;
+  g << f[0], f[1], f[2], f[3] - z * f[1], f[4] + z * f[0];
+  return g;
+}
+// T^T K T.
+inline Mat5 station_congruence(double z, const Mat5& k) {
+  Mat5 T = Mat5::Identity();
+  T(0, 4) = z;
+  T(1, 3) = -z;
+  return T.transpose() * k * T;
+}
+
+struct Workspace {
+  std::vector<ElementTrig> trig;
+  std::vector<Vec5> local;
+  double time = 0.0;
+  void init(const RotorSystem& s);
+  void set_time(const RotorSystem& s, double t);
+};
+
+Vec5 generalised_force(const RotorSystem& s, Workspace& w, const Vec5& q, Mat5* K);
+
+// Appends samples to a SimulationResult, growing when needed and trimming at the end.
+class Recorder {
+ public:
+  Recorder(SimulationResult& r, long capacity, int n_supports)
+      : r_(r), ns_(n_supports), cap_(std::max<long>(capacity, 1)) {
+    r_.time.reserve(static_cast<std::size_t>(cap_));
+    r_.displacement.resize(cap_, 5);
+    r_.velocity.resize(cap_, 5);
+    r_.bearing_loads.resize(cap_, 5 * ns_);
+  }
+  void push(double t, const Vec5& q, const Vec5& v, const std::vector<Vec5>& local) {
+    if (n_ == cap_) grow();
+    r_.time.push_back(t);
+    r_.displacement.row(n_) = q.transpose();
+    r_.velocity.row(n_) = v.transpose();
+    for (int k = 0; k < ns_; ++k) r_.bearing_loads.block<1, 5>(n_, 5 * k) = local[k].transpose();
+    ++n_;
+  }
+  void finish() {
+    r_.displacement.conservativeResize(n_, 5);
+    r_.velocity.conservativeResize(n_, 5);
+    r_.bearing_loads.conservativeResize(n_, 5 * ns_);
+  }
+  long size() const { return n_; }
+
+ private:
+  void grow() {
+    cap_ *= 2;
+    r_.displacement.conservativeResize(cap_, 5);
+    r_.velocity.conservativeResize(cap_, 5);
+    r_.bearing_loads.conservativeResize(cap_, 5 * ns_);
+  }
+  SimulationResult& r_;
+  int ns_;
+  long cap_;
+  long n_ = 0;
+};
+
+}  // namespace screwdyn::detail

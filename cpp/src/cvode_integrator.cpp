@@ -1,0 +1,260 @@
+// SUNDIALS CVODE on the first-order form of the rotor equations.
+//
+// y = [q, v], y' = [v, M^-1 (F_b(t, q) + F_ext(t) - G v)], Jacobian
+// [[0, I], [-M^-1 K, -M^-1 G]] from the analytic bearing stiffness.  One RAII object owns the
+// context, vector, matrix, linear solver and integrator memory.  Callbacks never let a C++
+// exception escape into C: they store it and return a failure flag.
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "screwdyn/errors.hpp"
+#include "screwdyn/rotor_system.hpp"
+#include "screwdyn/rotor_system_detail.hpp"
+
+namespace screwdyn {
+
+class CvodeRun {
+ public:
+  CvodeRun(const RotorSystem& sys, const Load& load, const SimulationOptions& o)
+      : sys_(sys), load_(load), o_(o) {
+    ws_.init(sys);
+    G_ = sys.gyroscopic_matrix();
+    minv_ = sys.minv_;
+    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+    y_ = N_VNew_Serial(10, ctx_);
+    if (!y_) throw std::runtime_error("N_VNew_Serial failed");
+    A_ = SUNDenseMatrix(10, 10, ctx_);
+    if (!A_) throw std::runtime_error("SUNDenseMatrix failed");
+    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    if (!ls_) throw std::runtime_error("SUNLinSol_Dense failed");
+    mem_ = CVodeCreate(o.method == Method::CvodeAdams ? CV_ADAMS : CV_BDF, ctx_);
+    if (!mem_) throw std::runtime_error("CVodeCreate failed");
+    set_state(o.q0, o.v0);
+    check(CVodeInit(mem_, &CvodeRun::rhs, 0.0, y_), "CVodeInit");
+    check(CVodeSetErrHandlerFn(mem_, &CvodeRun::err_handler, this), "CVodeSetErrHandlerFn");
+    check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    check(CVodeSStolerances(mem_, o.rtol, o.atol), "CVodeSStolerances");
+    check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+    check(CVodeSetJacFn(mem_, &CvodeRun::jac), "CVodeSetJacFn");
+    check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
+          "CVodeSetMaxNumSteps");
+    check(CVodeSetMaxStep(mem_, std::max(o.dt, 1e-12) * 10.0), "CVodeSetMaxStep");
+  }
+  ~CvodeRun() {
+    if (mem_) CVodeFree(&mem_);
+    if (ls_) SUNLinSolFree(ls_);
+    if (A_) SUNMatDestroy(A_);
+    if (y_) N_VDestroy(y_);
+    if (ctx_) SUNContext_Free(&ctx_);
+  }
+  CvodeRun(const CvodeRun&) = delete;
+  CvodeRun& operator=(const CvodeRun&) = delete;
+
+  SimulationResult run(const PollFn& poll) {
+    SimulationResult r;
+    const double h = o_.dt;
+    const long nout = static_cast<long>(std::llround(std::floor(o_.t_end / h + 1e-9)));
+    detail::Recorder rec(r, nout + 1, sys_.n_supports());
+    std::vector<double> jumps;
+    load_.discontinuities(0.0, o_.t_end, jumps);
+    std::sort(jumps.begin(), jumps.end());
+    jumps.erase(std::unique(jumps.begin(), jumps.end()), jumps.end());
+    std::size_t next_jump = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+
+    Vec5 q, v;
+    get_state(q, v);
+    record(rec, 0.0, q, v);
+    double t = 0.0;
+    try {
+      if (!jumps.empty()) check(CVodeSetStopTime(mem_, jumps[0]), "CVodeSetStopTime");
+      for (long i = 1; i <= nout; ++i) {
+        const double tout = i * h;
+        while (t < tout * (1.0 - 1e-14)) {
+          const bool stop_first = next_jump < jumps.size() && jumps[next_jump] < tout;
+          const double target = stop_first ? jumps[next_jump] : tout;
+          const int flag = CVode(mem_, target, y_, &t, CV_NORMAL);
+          if (pending_) std::rethrow_exception(pending_);
+          if (flag < 0) fail(flag, t);
+          if (flag == CV_TSTOP_RETURN || (stop_first && t >= target)) {
+            // restart the multistep history across the load discontinuity
+            t = target;
+            check(CVodeReInit(mem_, t, y_), "CVodeReInit");
+            ++next_jump;
+            if (next_jump < jumps.size())
+              check(CVodeSetStopTime(mem_, jumps[next_jump]), "CVodeSetStopTime");
+            else
+              check(CVodeSetStopTime(mem_, 2.0 * o_.t_end + 1.0), "CVodeSetStopTime");
+          }
+          if (t >= tout * (1.0 - 1e-14)) break;
+        }
+        get_state(q, v);
+        sys_.check_divergence(tout, q, v, o_);
+        record(rec, tout, q, v);
+        if ((i & 255) == 0) {
+          const double el =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          if (o_.wall_time_limit > 0.0 && el > o_.wall_time_limit)
+            throw SolverError("wall-clock budget of " + detail::fmt(o_.wall_time_limit) +
+                                  " s exhausted",
+                              tout, state_vector());
+          if (poll && (i & 2047) == 0 && !poll(static_cast<double>(i) / nout)) {
+            r.interrupted = true;
+            break;
+          }
+        }
+      }
+    } catch (const SolverError& e) {
+      r.ok = false;
+      r.failure = e.reason();
+      r.failure_time = e.time();
+      for (int k = 0; k < 10; ++k) r.failure_state[k] = e.state()[k];
+    }
+    rec.finish();
+    collect_stats(r.stats);
+    return r;
+  }
+
+ private:
+  void check(int flag, const char* call) const {
+    if (flag < 0) {
+      std::ostringstream os;
+      os << call << " failed with flag " << flag;
+      if (mem_) os << " (" << CVodeGetReturnFlagName(flag) << ")";
+      throw std::runtime_error(os.str());
+    }
+  }
+  [[noreturn]] void fail(int flag, double t) {
+    char* name = CVodeGetReturnFlagName(flag);
+    std::ostringstream os;
+    os << "CVODE returned " << (name ? name : "?") << " (" << flag << ")";
+    if (name) free(name);
+    if (!last_message_.empty()) os << ": " << last_message_;
+    throw SolverError(os.str(), t, state_vector());
+  }
+  std::vector<double> state_vector() const {
+    const double* y = N_VGetArrayPointer(y_);
+    return std::vector<double>(y, y + 10);
+  }
+  void set_state(const Vec5& q, const Vec5& v) {
+    double* y = N_VGetArrayPointer(y_);
+    for (int i = 0; i < 5; ++i) {
+      y[i] = q[i];
+      y[5 + i] = v[i];
+    }
+  }
+  void get_state(Vec5& q, Vec5& v) const {
+    const double* y = N_VGetArrayPointer(y_);
+    for (int i = 0; i < 5; ++i) {
+      q[i] = y[i];
+      v[i] = y[5 + i];
+    }
+  }
+  void record(detail::Recorder& rec, double t, const Vec5& q, const Vec5& v) {
+    ws_.set_time(sys_, t);
+    detail::generalised_force(sys_, ws_, q, nullptr);
+    rec.push(t, q, v, ws_.local);
+  }
+  void collect_stats(SimulationStats& s) const {
+    long v = 0;
+    CVodeGetNumSteps(mem_, &v);
+    s.steps = v;
+    CVodeGetNumRhsEvals(mem_, &v);
+    s.rhs_evals = v;
+    CVodeGetNumJacEvals(mem_, &v);
+    s.jacobian_evals = v;
+    CVodeGetNumNonlinSolvIters(mem_, &v);
+    s.nonlinear_iterations = v;
+    CVodeGetNumNonlinSolvConvFails(mem_, &v);
+    s.nonlinear_failures = v;
+    CVodeGetNumErrTestFails(mem_, &v);
+    s.error_test_failures = v;
+  }
+
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<CvodeRun*>(data);
+    try {
+      const double* yy = N_VGetArrayPointer(y);
+      double* yd = N_VGetArrayPointer(ydot);
+      Vec5 q, v;
+      for (int i = 0; i < 5; ++i) {
+        q[i] = yy[i];
+        v[i] = yy[5 + i];
+      }
+      if (!q.allFinite() || !v.allFinite()) return 1;  // recoverable: CVODE cuts the step
+      self->ws_.set_time(self->sys_, t);
+      const Vec5 fb = detail::generalised_force(self->sys_, self->ws_, q, nullptr);
+      const Vec5 a =
+          self->minv_.cwiseProduct(fb + self->sys_.external_force(self->load_.at(t)) - self->G_ * v);
+      for (int i = 0; i < 5; ++i) {
+        yd[i] = v[i];
+        yd[5 + i] = a[i];
+      }
+      return 0;
+    } catch (...) {
+      self->pending_ = std::current_exception();
+      return -1;
+    }
+  }
+
+  static int jac(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
+                 N_Vector, N_Vector) {
+    auto* self = static_cast<CvodeRun*>(data);
+    try {
+      const double* yy = N_VGetArrayPointer(y);
+      Vec5 q;
+      for (int i = 0; i < 5; ++i) q[i] = yy[i];
+      self->ws_.set_time(self->sys_, t);
+      Mat5 K;
+      detail::generalised_force(self->sys_, self->ws_, q, &K);
+      SUNMatZero(J);
+      for (int i = 0; i < 5; ++i) {
+        SM_ELEMENT_D(J, i, 5 + i) = 1.0;
+        for (int j = 0; j < 5; ++j) {
+          SM_ELEMENT_D(J, 5 + i, j) = -self->minv_[i] * K(i, j);
+          SM_ELEMENT_D(J, 5 + i, 5 + j) = -self->minv_[i] * self->G_(i, j);
+        }
+      }
+      return 0;
+    } catch (...) {
+      self->pending_ = std::current_exception();
+      return -1;
+    }
+  }
+
+  static void err_handler(int, const char*, const char* function, char* msg, void* data) {
+    auto* self = static_cast<CvodeRun*>(data);
+    self->last_message_ = std::string(function ? function : "") + ": " + (msg ? msg : "");
+  }
+
+  const RotorSystem& sys_;
+  const Load& load_;
+  SimulationOptions o_;
+  detail::Workspace ws_;
+  Mat5 G_;
+  Vec5 minv_;
+  SUNContext ctx_ = nullptr;
+  N_Vector y_ = nullptr;
+  SUNMatrix A_ = nullptr;
+  SUNLinearSolver ls_ = nullptr;
+  void* mem_ = nullptr;
+  std::exception_ptr pending_;
+  std::string last_message_;
+};
+
+SimulationResult RotorSystem::simulate_cvode(const Load& load, const SimulationOptions& o,
+                                             const PollFn& poll) const {
+  CvodeRun run(*this, load, o);
+  return run.run(poll);
+}
+
+}  // namespace screwdyn

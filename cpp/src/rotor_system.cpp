@@ -1,0 +1,447 @@
+#include "screwdyn/rotor_system.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "screwdyn/errors.hpp"
+#include "screwdyn/rotor_system_detail.hpp"
+
+namespace screwdyn {
+
+Rotor::Rotor(double m, double i, double iz) : mass(m), inertia(i), polar_inertia(iz) {
+  require_positive("mass", m);
+  require_positive("inertia", i);
+  require_non_negative("polar_inertia", iz);
+}
+
+Method parse_method(const std::string& name) {
+  if (name == "average-acceleration") return Method::AverageAcceleration;
+  if (name == "average-acceleration-newton") return Method::AverageAccelerationNewton;
+  if (name == "cvode-bdf") return Method::CvodeBdf;
+  if (name == "cvode-adams") return Method::CvodeAdams;
+  throw InvalidArgument(
+      "method must be one of 'average-acceleration', 'average-acceleration-newton', "
+      "'cvode-bdf', 'cvode-adams', got '" + name + "'");
+}
+
+std::string method_name(Method m) {
+  switch (m) {
+    case Method::AverageAcceleration: return "average-acceleration";
+    case Method::AverageAccelerationNewton: return "average-acceleration-newton";
+    case Method::CvodeBdf: return "cvode-bdf";
+    case Method::CvodeAdams: return "cvode-adams";
+  }
+  return "?";
+}
+
+RotorSystem::RotorSystem(Rotor rotor, double speed, std::vector<Support> supports,
+                         double load_position)
+    : rotor_(rotor), speed_(speed), supports_(std::move(supports)),
+      load_position_(load_position) {
+  require_finite("speed", speed);
+  require_finite("load_position", load_position);
+  if (supports_.empty()) throw InvalidArgument("supports must contain at least one bearing");
+  for (std::size_t k = 0; k < supports_.size(); ++k) {
+    const auto& s = supports_[k];
+    if (!s.bearing)
+      throw InvalidArgument("supports[" + std::to_string(k) + "] has no bearing (None)");
+    if (!std::isfinite(s.position))
+      throw InvalidArgument("supports[" + std::to_string(k) + "] position must be finite, got " +
+                            detail::fmt(s.position));
+    require_finite("cage_angle", s.cage_angle0);
+    cage_speed_.push_back(s.bearing->cage_speed(speed));
+  }
+  minv_ << 1.0 / rotor_.mass, 1.0 / rotor_.mass, 1.0 / rotor_.mass, 1.0 / rotor_.inertia,
+      1.0 / rotor_.inertia;
+}
+
+double RotorSystem::cage_angle(int k, double t) const {
+  if (k < 0 || k >= n_supports())
+    throw InvalidArgument("support index must lie in [0, " + std::to_string(n_supports()) +
+                          "), got " + std::to_string(k));
+  return supports_[k].cage_angle0 + cage_speed_[k] * t;
+}
+
+Mat5 RotorSystem::mass_matrix() const {
+  Vec5 m;
+  m << rotor_.mass, rotor_.mass, rotor_.mass, rotor_.inertia, rotor_.inertia;
+  return m.asDiagonal();
+}
+
+Mat5 RotorSystem::gyroscopic_matrix(double speed) const {
+  Mat5 g = Mat5::Zero();
+  g(3, 4) = rotor_.polar_inertia * speed;   // eq (43): I theta'' + Iz Omega phi' = ...
+  g(4, 3) = -rotor_.polar_inertia * speed;  // eq (44): I phi'' - Iz Omega theta' = ...
+  return g;
+}
+
+Vec5 RotorSystem::external_force(const Vec5& f) const {
+  return detail::station_transpose(load_position_, f);
+}
+
+void detail::Workspace::init(const RotorSystem& s) {
+  trig.resize(s.supports().size());
+  local.assign(s.supports().size(), Vec5::Zero());
+  time = std::nan("");
+}
+
+void detail::Workspace::set_time(const RotorSystem& s, double t) {
+  if (t == time) return;
+  for (std::size_t k = 0; k < trig.size(); ++k)
+    s.supports()[k].bearing->element_trig(s.cage_angle(static_cast<int>(k), t), trig[k]);
+  time = t;
+}
+
+Vec5 detail::generalised_force(const RotorSystem& s, Workspace& w, const Vec5& q, Mat5* K) {
+  Vec5 f = Vec5::Zero();
+  if (K) K->setZero();
+  Mat5 kk;
+  const auto& sup = s.supports();
+  for (std::size_t k = 0; k < sup.size(); ++k) {
+    const double z = sup[k].position;
+    const Vec5 d = station(z, q);
+    sup[k].bearing->evaluate(d, w.trig[k], w.local[k], K ? &kk : nullptr);
+    f += station_transpose(z, w.local[k]);
+    if (K) *K += station_congruence(z, kk);
+  }
+  return f;
+}
+
+Vec5 RotorSystem::bearing_force(double t, const Vec5& q, Mat5* K,
+                                std::vector<Vec5>* local) const {
+  require_finite("t", t);
+  require_finite_vector("q", q);
+  detail::Workspace w;
+  w.init(*this);
+  w.set_time(*this, t);
+  Vec5 f = detail::generalised_force(*this, w, q, K);
+  if (local) *local = w.local;
+  return f;
+}
+
+Mat5 RotorSystem::stiffness_matrix(const Vec5& q, double t) const {
+  Mat5 k;
+  bearing_force(t, q, &k);
+  return k;
+}
+
+double RotorSystem::energy(double t, const Vec5& q, const Vec5& v) const {
+  detail::Workspace w;
+  w.init(*this);
+  w.set_time(*this, t);
+  double e = 0.5 * v.dot(mass_matrix() * v);
+  for (std::size_t k = 0; k < supports_.size(); ++k)
+    e += supports_[k].bearing->potential_energy(detail::station(supports_[k].position, q),
+                                                w.trig[k]);
+  return e;
+}
+
+Vec5 RotorSystem::equilibrium(const Vec5& load, double t) const {
+  require_finite_vector("load", load);
+  require_finite("t", t);
+  detail::Workspace w;
+  w.init(*this);
+  w.set_time(*this, t);
+  const Vec5 fext = external_force(load);
+  if (fext.norm() == 0.0) return Vec5::Zero();
+
+  // Which DOFs have any support at all: a DOF nothing can stiffen is held at zero, and a
+  // load on it cannot be balanced.
+  Mat5 knom = Mat5::Zero();
+  for (const auto& s : supports_) {
+    // nominal stiffness: each bearing probed at a small reference deflection in each direction
+    Vec5 kd = Vec5::Zero();
+    const double ref = s.bearing->radial_clearance() + 1e-6;
+    ElementTrig tr;
+    s.bearing->element_trig(0.0, tr);
+    for (int i = 0; i < 5; ++i) {
+      Vec5 d = Vec5::Zero();
+      d[i] = (i < 3 ? ref : ref / (0.5 * s.bearing->pitch_diameter()));
+      Vec5 f;
+      Mat5 k;
+      s.bearing->evaluate(d, tr, f, &k);
+      kd[i] = std::abs(f[i]) / std::abs(d[i]);
+    }
+    knom += detail::station_congruence(s.position, Mat5(kd.asDiagonal()));
+  }
+  const double kscale = std::max(knom.diagonal().maxCoeff(), 1e-300);
+  for (int i = 0; i < 5; ++i)
+    if (knom(i, i) <= 1e-14 * kscale && std::abs(fext[i]) > 0.0)
+      throw InvalidArgument("no support carries load component " + std::to_string(i) +
+                            " ([fx, fy, fz, mx, my] at the CG = " + detail::fmt(fext[i]) +
+                            "): no equilibrium exists");
+  Mat5 kreg = knom;
+  for (int i = 0; i < 5; ++i)
+    if (kreg(i, i) <= 1e-14 * kscale) kreg(i, i) = kscale;
+
+  Vec5 q = kreg.ldlt().solve(fext);
+  if (!q.allFinite()) q.setZero();
+  auto resid = [&](const Vec5& x, Mat5* K) {
+    return Vec5(detail::generalised_force(*this, w, x, K) + fext);
+  };
+  Mat5 K;
+  Vec5 r = resid(q, &K);
+  const double fscale = std::max(fext.norm(), 1e-12);
+  for (int it = 0; it < 200; ++it) {
+    if (r.norm() <= 1e-11 * fscale) return q;
+    Mat5 J = K;
+    for (int i = 0; i < 5; ++i) J(i, i) += 1e-9 * kreg(i, i);
+    Vec5 step = J.fullPivLu().solve(r);
+    if (!step.allFinite()) break;
+    // keep a Newton step within a micrometre-scale trust region
+    const double lim = 5e-5;
+    const double sn = step.head<3>().norm() + 0.05 * step.tail<2>().norm();
+    if (sn > lim) step *= lim / sn;
+    double lambda = 1.0;
+    for (int ls = 0; ls < 50; ++ls) {
+      Mat5 Kt;
+      Vec5 qt = q + lambda * step;
+      Vec5 rt = resid(qt, &Kt);
+      if (rt.norm() < r.norm() || ls == 49) {
+        q = qt;
+        r = rt;
+        K = Kt;
+        break;
+      }
+      lambda *= 0.5;
+    }
+  }
+  if (r.norm() <= 1e-7 * fscale) return q;
+  std::ostringstream os;
+  os << "no static equilibrium found under load [" << load.transpose()
+     << "] (remaining imbalance " << r.norm() << " of " << fext.norm() << ")";
+  throw InvalidArgument(os.str());
+}
+
+Eigen::VectorXd RotorSystem::natural_frequencies_at(const Vec5& q, double speed,
+                                                    double t) const {
+  require_finite_vector("q", q);
+  require_finite("speed", speed);
+  const Mat5 K = stiffness_matrix(q, t);
+  const Mat5 G = gyroscopic_matrix(speed);
+  Mat10 A = Mat10::Zero();
+  A.topRightCorner<5, 5>().setIdentity();
+  A.bottomLeftCorner<5, 5>() = -(minv_.asDiagonal() * K);
+  A.bottomRightCorner<5, 5>() = -(minv_.asDiagonal() * G);
+  Eigen::EigenSolver<Mat10> es(A, false);
+  std::vector<double> f;
+  const double wscale = std::sqrt(std::max(K.diagonal().cwiseProduct(minv_).maxCoeff(), 0.0));
+  std::vector<double> zero_modes;
+  for (int i = 0; i < 10; ++i) {
+    const auto lam = es.eigenvalues()[i];
+    if (lam.imag() > 1e-9 * wscale)
+      f.push_back(lam.imag() / (2.0 * kPi));
+    else if (std::abs(lam) <= 1e-9 * wscale)
+      zero_modes.push_back(0.0);
+  }
+  // a rigid-body (unsupported) DOF contributes a double zero eigenvalue: one zero frequency
+  for (std::size_t i = 0; i + 1 < zero_modes.size(); i += 2) f.push_back(0.0);
+  std::sort(f.begin(), f.end());
+  Eigen::VectorXd out(static_cast<Eigen::Index>(f.size()));
+  for (std::size_t i = 0; i < f.size(); ++i) out[static_cast<Eigen::Index>(i)] = f[i];
+  return out;
+}
+
+void RotorSystem::check_divergence(double t, const Vec5& q, const Vec5& v,
+                                   const SimulationOptions& o) const {
+  if (!q.allFinite() || !v.allFinite()) {
+    Vec10 s;
+    s << q, v;
+    throw SolverError("the state is no longer finite (NaN or inf)", t,
+                      std::vector<double>(s.data(), s.data() + 10));
+  }
+  for (std::size_t k = 0; k < supports_.size(); ++k) {
+    const auto& b = *supports_[k].bearing;
+    const double limit = o.max_deflection_ratio * b.element_diameter();
+    const Vec5 d = detail::station(supports_[k].position, q);
+    if (b.deflection_bound(d) <= b.radial_clearance() + limit) continue;
+    ElementTrig tr;
+    b.element_trig(cage_angle(static_cast<int>(k), t), tr);
+    const double dmax = b.max_deflection(d, tr);
+    if (dmax > limit) {
+      Vec10 s;
+      s << q, v;
+      std::ostringstream os;
+      os << "rolling element of support " << k << " deflects " << dmax << " m, more than "
+         << o.max_deflection_ratio << " of its diameter " << b.element_diameter()
+         << " m: the rotor has left the range of Hertzian contact (diverged)";
+      throw SolverError(os.str(), t, std::vector<double>(s.data(), s.data() + 10));
+    }
+  }
+}
+
+namespace {
+
+void check_options(const SimulationOptions& o) {
+  require_non_negative("t_end", o.t_end);
+  require_positive("dt", o.dt);
+  if (o.t_end > 0.0 && o.t_end / o.dt > 2e8)
+    throw InvalidArgument("t_end / dt = " + detail::fmt(o.t_end / o.dt) +
+                          " samples is more than 2e8: use a larger dt or record_every");
+  require_positive("rtol", o.rtol);
+  require_positive("atol", o.atol);
+  require_positive("tol", o.tol);
+  require_non_negative("tol_floor", o.tol_floor);
+  if (o.max_iterations < 1)
+    throw InvalidArgument("max_iterations must be at least 1, got " +
+                          std::to_string(o.max_iterations));
+  if (o.record_every < 1)
+    throw InvalidArgument("record_every must be at least 1, got " +
+                          std::to_string(o.record_every));
+  if (o.max_steps < 0)
+    throw InvalidArgument("max_steps must be non-negative, got " + std::to_string(o.max_steps));
+  require_non_negative("wall_time_limit", o.wall_time_limit);
+  require_positive("max_deflection_ratio", o.max_deflection_ratio);
+  require_finite_vector("initial_displacement", o.q0);
+  require_finite_vector("initial_velocity", o.v0);
+}
+
+}  // namespace
+
+SimulationResult RotorSystem::simulate(const Load& load, const SimulationOptions& o,
+                                       const PollFn& poll) const {
+  check_options(o);
+  const auto start = std::chrono::steady_clock::now();
+  SimulationResult r;
+  if (o.method == Method::CvodeBdf || o.method == Method::CvodeAdams)
+    r = simulate_cvode(load, o, poll);
+  else
+    r = simulate_average_acceleration(load, o, poll);
+  r.stats.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+// ------------------------------------------------------------------ average acceleration
+
+SimulationResult RotorSystem::simulate_average_acceleration(const Load& load,
+                                                            const SimulationOptions& o,
+                                                            const PollFn& poll) const {
+  const bool newton = o.method == Method::AverageAccelerationNewton;
+  const double h = o.dt;
+  const long nsteps = static_cast<long>(std::llround(std::floor(o.t_end / h + 1e-9)));
+  const long nrec = nsteps / o.record_every + 1;
+  const int ns = n_supports();
+
+  SimulationResult r;
+  detail::Recorder rec(r, nrec, ns);
+  detail::Workspace w;
+  w.init(*this);
+  const Mat5 G = gyroscopic_matrix();
+  const Mat5 M = mass_matrix();
+  const auto t_start = std::chrono::steady_clock::now();
+
+  Vec5 q = o.q0, v = o.v0, a;
+  w.set_time(*this, 0.0);
+  {
+    const Vec5 fb = detail::generalised_force(*this, w, q, nullptr);
+    a = minv_.cwiseProduct(fb + external_force(load.at(0.0)) - G * v);  // step (2)
+    r.stats.rhs_evals++;
+  }
+  rec.push(0.0, q, v, w.local);
+
+  Vec5 qn = q, vn = v, an = a, qi = q, vi = v, ai = a, qprev = q;
+  Mat5 K;
+  long total_iter = 0;
+  try {
+    for (long n = 1; n <= nsteps; ++n) {
+      const double t = n * h;
+      w.set_time(*this, t);
+      const Vec5 fext = external_force(load.at(t));
+      qn = q;
+      vn = v;
+      an = a;
+      const Vec5 qbase = qn + h * vn + 0.25 * h * h * an;  // q = qbase + h^2/4 a_{n+1}
+      const Vec5 vbase = vn + 0.5 * h * an;                // v = vbase + h/2 a_{n+1}
+      ai = an;    // initial guess of a_{n+1}
+      qprev = qn; // iterate j = 0
+      bool converged = false;
+      int it = 0;
+      for (it = 1; it <= o.max_iterations; ++it) {
+        qi = qbase + 0.25 * h * h * ai;  // step (3)
+        vi = vbase + 0.5 * h * ai;
+        if (!newton) {
+          // steps (4)-(7): bearing loads at the iterate, accelerations from eqs (40)-(44)
+          const Vec5 fb = detail::generalised_force(*this, w, qi, nullptr);
+          r.stats.rhs_evals++;
+          ai = minv_.cwiseProduct(fb + fext - G * vi);
+        } else {
+          const Vec5 fb = detail::generalised_force(*this, w, qi, &K);
+          r.stats.rhs_evals++;
+          r.stats.jacobian_evals++;
+          const Vec5 res = M * ai + G * vi - fb - fext;
+          const Mat5 J = M + 0.5 * h * G + 0.25 * h * h * K;
+          ai -= J.partialPivLu().solve(res);
+        }
+        // step (8), eq (49): relative change of the displacement iterate
+        const double dq = (qi - qprev).norm();
+        qprev = qi;
+        if (!std::isfinite(dq)) break;
+        if (dq <= o.tol * qi.norm() + o.tol_floor) {
+          converged = true;
+          break;
+        }
+      }
+      if (converged && newton) {
+        // the accepted iterate is the one whose change passed the test; make a, q, v
+        // consistent with the last Newton update
+        qi = qbase + 0.25 * h * h * ai;
+        vi = vbase + 0.5 * h * ai;
+      }
+      total_iter += std::min(it, o.max_iterations);
+      r.stats.max_iterations_in_step = std::max(r.stats.max_iterations_in_step, std::min(it, o.max_iterations));
+      if (!converged) {
+        r.stats.nonlinear_failures++;
+        Vec10 s;
+        s << qi, vi;
+        std::ostringstream os;
+        os << (newton ? "Newton" : "fixed-point") << " iteration of eq (49) did not converge in "
+           << o.max_iterations << " iterations (tol " << o.tol
+           << "); reduce dt or use method='average-acceleration-newton'";
+        throw SolverError(os.str(), t, std::vector<double>(s.data(), s.data() + 10));
+      }
+      q = qi;
+      v = vi;
+      a = ai;
+      r.stats.steps++;
+      check_divergence(t, q, v, o);
+      if (n % o.record_every == 0) {
+        if (newton) detail::generalised_force(*this, w, q, nullptr);  // local loads at q
+        rec.push(t, q, v, w.local);
+      }
+      if ((n & 1023) == 0) {
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        if (o.wall_time_limit > 0.0 && el > o.wall_time_limit) {
+          Vec10 s;
+          s << q, v;
+          throw SolverError("wall-clock budget of " + detail::fmt(o.wall_time_limit) +
+                                " s exhausted",
+                            t, std::vector<double>(s.data(), s.data() + 10));
+        }
+        if (poll && (n & 8191) == 0 && !poll(static_cast<double>(n) / nsteps)) {
+          r.interrupted = true;
+          break;
+        }
+      }
+      if (o.max_steps > 0 && n >= o.max_steps && n < nsteps) {
+        Vec10 s;
+        s << q, v;
+        throw SolverError("step budget of " + std::to_string(o.max_steps) + " steps exhausted", t,
+                          std::vector<double>(s.data(), s.data() + 10));
+      }
+    }
+  } catch (const SolverError& e) {
+    r.ok = false;
+    r.failure = e.reason();
+    r.failure_time = e.time();
+    for (int i = 0; i < 10; ++i) r.failure_state[i] = e.state()[i];
+  }
+  r.stats.nonlinear_iterations = total_iter;
+  rec.finish();
+  return r;
+}
+
+}  // namespace screwdyn

@@ -257,6 +257,9 @@ BallBearing::BallBearing(int n, double D, double dm, double ri, double ro, doubl
     throw InvalidArgument("n_balls = " + std::to_string(n) + " balls of diameter " +
                           detail::fmt(D) + " m do not fit on the pitch circle of diameter " +
                           detail::fmt(dm) + " m");
+  if (four_point && !(alpha0 > 0.0))
+    throw InvalidArgument("a four_point bearing needs a positive contact_angle (two opposed "
+                          "sets at +-alpha0), got " + detail::fmt(alpha0));
   A_ = ri + ro - D;
   As_ = A_ * std::sin(alpha0);
   Ac_ = A_ * std::cos(alpha0);
@@ -293,6 +296,7 @@ void BallBearing::evaluate(const Vec5& d, const ElementTrig& t, Vec5& load,
     const double dr = x * c[j] + y * s[j] - rc_;         // eq (27)
     for (int set = 0; set < sets; ++set) {
       const double u = (set == 0 ? As_ : -As_) + dz;
+      if (!contact_side_ok(set, u)) continue;
       const double v = Ac_ + dr;
       const double aj = std::sqrt(u * u + v * v);  // eq (25)
       const double delta = aj - A_;                // eq (24)
@@ -353,7 +357,7 @@ Eigen::MatrixXd BallBearing::set_loads(const Vec5& d, double cage_angle) const {
     for (int set = 0; set < n_sets(); ++set) {
       const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
       const double delta = std::sqrt(u * u + v * v) - A_;
-      q(j, set) = delta > 0.0 ? K_ * std::pow(delta, 1.5) : 0.0;
+      q(j, set) = (delta > 0.0 && contact_side_ok(set, u)) ? K_ * std::pow(delta, 1.5) : 0.0;
     }
   }
   return q;
@@ -385,7 +389,7 @@ double BallBearing::potential_energy(const Vec5& d, const ElementTrig& t) const 
     for (int set = 0; set < n_sets(); ++set) {
       const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
       const double delta = std::sqrt(u * u + v * v) - A_;
-      if (delta > 0.0) e += K_ * std::pow(delta, 2.5) / 2.5;
+      if (delta > 0.0 && contact_side_ok(set, u)) e += K_ * std::pow(delta, 2.5) / 2.5;
     }
   }
   return e;
@@ -398,7 +402,7 @@ double BallBearing::max_deflection(const Vec5& d, const ElementTrig& t) const {
     const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
     for (int set = 0; set < n_sets(); ++set) {
       const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
-      m = std::max(m, std::sqrt(u * u + v * v) - A_);
+      if (contact_side_ok(set, u)) m = std::max(m, std::sqrt(u * u + v * v) - A_);
     }
   }
   return m;

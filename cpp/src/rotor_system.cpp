@@ -345,11 +345,21 @@ SimulationResult RotorSystem::simulate_average_acceleration(const Load& load,
   Vec5 qn = q, vn = v, an = a, qi = q, vi = v, ai = a, qprev = q;
   Mat5 K;
   long total_iter = 0;
+  // Load discontinuities: a step ending on a jump integrates the load's left limit, and the
+  // next step starts from the right limit (the acceleration is re-evaluated there), so the
+  // trapezoid rule sees a piecewise-smooth load exactly.  A jump inside a step costs O(dt).
+  std::vector<double> jumps;
+  load.discontinuities(0.0, o.t_end + h, jumps);
+  std::sort(jumps.begin(), jumps.end());
+  std::size_t next_jump = 0;
   try {
     for (long n = 1; n <= nsteps; ++n) {
       const double t = n * h;
       w.set_time(*this, t);
-      const Vec5 fext = external_force(load.at(t));
+      while (next_jump < jumps.size() && jumps[next_jump] < t - 1e-9 * h) ++next_jump;
+      const bool on_jump = next_jump < jumps.size() && std::abs(jumps[next_jump] - t) <= 1e-9 * h;
+      const Vec5 fext = external_force(
+          load.at(on_jump ? std::nextafter(jumps[next_jump], -1e300) : t));
       qn = q;
       vn = v;
       an = a;
@@ -406,6 +416,12 @@ SimulationResult RotorSystem::simulate_average_acceleration(const Load& load,
       v = vi;
       a = ai;
       r.stats.steps++;
+      if (on_jump) {
+        // restart from the right limit of the load at the jump
+        const Vec5 fb = detail::generalised_force(*this, w, q, nullptr);
+        r.stats.rhs_evals++;
+        a = minv_.cwiseProduct(fb + external_force(load.at(t)) - G * v);
+      }
       check_divergence(t, q, v, o);
       if (n % o.record_every == 0) {
         if (newton) detail::generalised_force(*this, w, q, nullptr);  // local loads at q

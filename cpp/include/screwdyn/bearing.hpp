@@ -125,6 +125,12 @@ class BallBearing final : public Bearing {
   Eigen::MatrixXd set_loads(const Vec5& disp, double cage_angle) const;
 
  private:
+  // A contact set at +alpha0 (-alpha0) is a raceway arc on one side of the groove: it can only
+  // touch while the loaded angle keeps its sign.  A deep-groove bearing (alpha0 = 0) has no
+  // such restriction.
+  bool contact_side_ok(int set, double u) const {
+    return alpha0_ == 0.0 || (set == 0 ? u > 0.0 : u < 0.0);
+  }
   double ri_, ro_, alpha0_, A_, rj_, Ki_, Ko_, K_;
   bool four_point_;
   double As_, Ac_;  // A sin(alpha0), A cos(alpha0)

@@ -1,0 +1,373 @@
+"""The 5-DOF rotor (eqs 40-48) and its integrators (eq 49, CVODE).  Each test names its oracle."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+import screwdyn
+from screwdyn import cases
+
+M, I_T, I_Z = 2.0, 4e-3, 1e-3
+
+
+def linear_system(k=(1e7, 2e7, 5e6, 3e4, 4e4), speed=0.0, z=0.0, iz=0.0) -> screwdyn.RotorSystem:
+    sup = screwdyn.LinearSupport(np.diag(k))
+    return screwdyn.RotorSystem(screwdyn.Rotor(M, I_T, iz), speed=speed, supports=[(sup, z)],
+                                load_position=0.0)
+
+
+# ----------------------------------------------------------------------------- model pieces
+
+
+def test_station_transform_and_moments_match_paper_eqs_43_48() -> None:
+    # Oracle: eqs (43)-(48) written out by hand -- a force f at station z adds
+    # mx = -z fy and my = z fx at the CG; the support sees x + z phi and y - z theta.
+    s = cases.paper1997_system()
+    f = np.array([1.0, 2.0, 3.0, 4.0, 5.0])
+    zl = s.load_position
+    assert_allclose(s._core.external_force(f), [1, 2, 3, 4 - zl * 2, 5 + zl * 1], rtol=1e-15)
+    q = np.array([1e-6, -2e-6, 3e-7, 1e-5, -2e-5])
+    fg, local = s.bearing_force(q)
+    manual = np.zeros(5)
+    for (b, z, _), fl in zip(s.supports, local):
+        d = q.copy()
+        d[0] = q[0] + z * q[4]
+        d[1] = q[1] - z * q[3]
+        assert_allclose(fl, b.loads(d, 0.0), rtol=1e-14, atol=1e-12)
+        manual += [fl[0], fl[1], fl[2], fl[3] - z * fl[1], fl[4] + z * fl[0]]
+    assert_allclose(fg, manual, rtol=1e-13, atol=1e-9)
+
+
+def test_system_stiffness_is_finite_difference_jacobian() -> None:
+    # Oracle: central finite differences of the generalised bearing force.
+    s = cases.paper1997_system()
+    q = s.equilibrium(cases.PAPER1997_IMPULSE)
+    k = s.stiffness_matrix(q)
+    scale = np.array([1e-6, 1e-6, 1e-6, 1e-5, 1e-5]) * 1e-4
+    fd = np.zeros((5, 5))
+    for j in range(5):
+        e = np.zeros(5)
+        e[j] = scale[j]
+        fd[:, j] = -(s.bearing_force(q + e)[0] - s.bearing_force(q - e)[0]) / (2 * scale[j])
+    assert_allclose(k, fd, rtol=1e-5, atol=1e-6 * np.abs(k).max())
+
+
+def test_equilibrium_balances_load() -> None:
+    # Oracle: definition -- bearing force + external force = 0 at the equilibrium.
+    s = cases.paper1997_system()
+    f = cases.PAPER1997_IMPULSE
+    q = s.equilibrium(f)
+    assert_allclose(s.bearing_force(q)[0] + s._core.external_force(f), 0.0,
+                    atol=1e-8 * np.abs(f).max())
+    assert_allclose(s.equilibrium(np.zeros(5)), 0.0, atol=0)
+
+
+def test_natural_frequencies_single_dof_closed_form() -> None:
+    # Oracle: closed form f = sqrt(k/m)/(2 pi) of uncoupled linear springs at the CG.
+    k = np.array([1e7, 2e7, 5e6, 3e4, 4e4])
+    s = linear_system(tuple(k))
+    f = s.natural_frequencies(np.zeros(5))
+    expect = np.sqrt(k / np.array([M, M, M, I_T, I_T])) / (2 * np.pi)
+    assert_allclose(f, np.sort(expect), rtol=1e-10)
+
+
+def test_gyroscopic_whirl_frequencies_closed_form() -> None:
+    # Oracle: closed form for an isotropic rocking mode with gyroscopic coupling,
+    # I w^2 -+ Iz Omega w - k = 0  ->  w = (+-Iz Omega + sqrt((Iz Omega)^2 + 4 I k)) / (2 I).
+    kr, speed = 3e4, 500.0
+    s = linear_system((1e9, 1e9, 1e9, kr, kr), speed=speed, iz=I_Z)
+    f = s.natural_frequencies(np.zeros(5))
+    g = I_Z * speed
+    w_b = (-g + np.sqrt(g * g + 4 * I_T * kr)) / (2 * I_T)
+    w_f = (g + np.sqrt(g * g + 4 * I_T * kr)) / (2 * I_T)
+    assert_allclose(f[:2], np.array([w_b, w_f]) / (2 * np.pi), rtol=1e-10)
+    camp = s.campbell([0.0, speed], np.zeros(5))
+    assert camp.shape == (2, 5)
+    assert_allclose(camp[0, 0], camp[0, 1], rtol=1e-10)  # no split at rest
+    assert_allclose(camp[1, :2], f[:2], rtol=1e-12)
+
+
+# ----------------------------------------------------------------------------- integrators
+
+
+@pytest.mark.parametrize("method", screwdyn.rotor.METHODS)
+def test_linear_sdof_free_vibration_matches_cosine(method: str) -> None:
+    # Oracle: closed form x(t) = x0 cos(w t) of an undamped linear oscillator.  Average
+    # acceleration has a phase error w^3 dt^2 t / 12; CVODE is run to 1e-10.
+    k = 1e7
+    s = linear_system((k, k, k, 1e4, 1e4))
+    w = np.sqrt(k / M)
+    x0 = 1e-6
+    run = s.simulate(np.zeros(5), t_end=5e-3, dt=1e-7, method=method, rtol=1e-11, atol=1e-16,
+                     tol=1e-12, initial_displacement=[x0, 0, 0, 0, 0])
+    exact = x0 * np.cos(w * run.time)
+    err = np.abs(run.displacement[:, 0] - exact).max() / x0
+    bound = 2 * (w**3 * 1e-14 * 5e-3 / 12) if method.startswith("average") else 1e-6
+    assert err <= bound
+    assert run.displacement.shape == (run.time.size, 5)
+    assert run.bearing_loads.shape == (run.time.size, 1, 5)
+
+
+def test_average_acceleration_is_second_order() -> None:
+    # Oracle: convergence order -- halving dt divides the error against the exact cosine by 4.
+    k = 1e7
+    s = linear_system((k, k, k, 1e4, 1e4))
+    w = np.sqrt(k / M)
+    errs = []
+    for dt in (4e-7, 2e-7, 1e-7):
+        run = s.simulate(np.zeros(5), t_end=4e-3, dt=dt, tol=1e-13,
+                         initial_displacement=[1e-6, 0, 0, 0, 0])
+        errs.append(np.abs(run.displacement[-1, 0] - 1e-6 * np.cos(w * run.time[-1])))
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert_allclose(orders, 2.0, atol=0.05)
+
+
+def test_average_acceleration_self_convergence_on_paper_model() -> None:
+    # Oracle: self-convergence on the full nonlinear model -- successive differences of
+    # solutions at dt, dt/2, dt/4 shrink by 2^2 for a second-order method.
+    s = cases.paper1997_system()
+    load = cases.paper1997_impulse()
+    t_end = 1e-3
+    sols = []
+    for dt in (1e-6, 5e-7, 2.5e-7):
+        run = s.simulate(load, t_end=t_end, dt=dt, method="average-acceleration-newton",
+                         tol=1e-12, tol_floor=1e-20)
+        sols.append(run.displacement[-1, 0])
+    ratio = (sols[0] - sols[1]) / (sols[1] - sols[2])
+    assert 3.0 < ratio < 5.0
+
+
+def test_average_acceleration_conserves_energy_exactly_for_linear_spring() -> None:
+    # Oracle: the trapezoidal (average acceleration) rule conserves the energy of a linear
+    # undamped system exactly (up to round-off and the iteration tolerance).
+    s = linear_system()
+    q0 = [1e-6, -2e-6, 5e-7, 1e-4, -3e-4]
+    run = s.simulate(np.zeros(5), t_end=2e-2, dt=2e-6, tol=1e-14, tol_floor=0.0,
+                     initial_displacement=q0)
+    e = np.array([s.energy(q, v) for q, v in zip(run.displacement[::50], run.velocity[::50])])
+    assert_allclose(e, e[0], rtol=1e-9)
+
+
+def test_energy_drift_on_hertz_bearings_shrinks_with_step() -> None:
+    # Oracle: energy of the conservative nonlinear model at zero speed (no cage motion, no
+    # gyroscopics) is conserved to the integrator's order -- the drift falls ~4x per halving.
+    s = cases.paper1997_system(speed_rpm=0.0)
+    q0 = s.equilibrium(cases.PAPER1997_IMPULSE)
+    drifts = []
+    for dt in (2e-6, 1e-6):
+        run = s.simulate(np.zeros(5), t_end=5e-3, dt=dt, method="average-acceleration-newton",
+                         tol=1e-13, tol_floor=0.0, initial_displacement=q0)
+        e = np.array([s.energy(q, v) for q, v in zip(run.displacement[::10], run.velocity[::10])])
+        drifts.append(np.abs(e - e[0]).max() / e[0])
+    assert drifts[0] < 1e-2
+    assert drifts[1] < drifts[0] / 2.5
+
+
+def test_cvode_and_average_acceleration_agree_on_paper_case() -> None:
+    # Oracle: two independent integrators on the same model -- CVODE BDF at rtol 1e-10 and
+    # average acceleration at dt = 0.25 us agree to 1% of the peak response after the pulse.
+    s = cases.paper1997_system()
+    load = cases.paper1997_impulse()
+    ref = s.simulate(load, t_end=3e-3, dt=1e-6, method="cvode-bdf", rtol=1e-10, atol=1e-16)
+    aa = s.simulate(load, t_end=3e-3, dt=2.5e-7, method="average-acceleration-newton",
+                    tol=1e-10, record_every=4)
+    adams = s.simulate(load, t_end=3e-3, dt=1e-6, method="cvode-adams", rtol=1e-10,
+                       atol=1e-16)
+    assert_allclose(aa.time, ref.time, rtol=1e-12, atol=1e-15)
+    for run in (aa, adams):
+        for i in range(5):
+            peak = np.abs(ref.displacement[:, i]).max()
+            assert np.abs(run.displacement[:, i] - ref.displacement[:, i]).max() < 1e-2 * peak
+    assert ref.stats["steps"] > 0 and ref.stats["jacobian_evals"] > 0
+    assert ref.stats["rhs_evals"] >= ref.stats["steps"]
+
+
+def test_natural_frequencies_agree_with_fft_of_free_response() -> None:
+    # Oracle: second method -- the FFT peak of a small free vibration about the loaded
+    # equilibrium equals the linearised natural frequency (1% covers the FFT resolution and
+    # the weak nonlinearity of a 1% perturbation).
+    s = cases.paper1997_system(speed_rpm=0.0)
+    f_static = cases.PAPER1997_IMPULSE
+    q_eq = s.equilibrium(f_static)
+    fn = s.natural_frequencies(f_static)
+    k = s.stiffness_matrix(q_eq)
+    evals, evecs = np.linalg.eig(np.linalg.solve(s.mass_matrix(), k))
+    order = np.argsort(evals.real)
+    mode = evecs[:, order[0]].real  # the lowest (axial-dominated) mode
+    q0 = q_eq + 0.01 * np.abs(q_eq).max() * mode / np.abs(mode).max()
+    run = s.simulate(f_static, t_end=0.05, dt=2e-6, initial_displacement=q0)
+    dof = int(np.argmax(np.abs(mode[:3])))
+    peak = screwdyn.dominant_frequencies(run.time, run.displacement[:, dof], n=1)[0]
+    assert_allclose(peak, fn[0], rtol=1e-2)
+
+
+def test_periodic_load_interpolation_and_mean() -> None:
+    # Oracle: closed form -- a linear ramp table is reproduced exactly between rows; the mean
+    # of the piecewise-linear periodic interpolant is the trapezoid rule.
+    angle = np.linspace(0, np.pi / 3, 7)
+    table = np.outer(np.sin(6 * angle) + 2, np.arange(1, 6))
+    speed = 2 * np.pi * 60
+    load = screwdyn.PeriodicLoad(angle, table, speed)
+    for a in (0.1, 0.5, 1.0):
+        i = np.searchsorted(angle, a) - 1
+        w = (a - angle[i]) / (angle[i + 1] - angle[i])
+        expect = (1 - w) * table[i] + w * table[i + 1]
+        assert_allclose(load.at(a / speed), expect, rtol=1e-12)
+        assert_allclose(load.at(a / speed + 5 * (np.pi / 3) / speed), expect, rtol=1e-9)
+    mean = np.trapezoid(table, angle, axis=0) / (np.pi / 3)
+    assert_allclose(load.mean(), mean, rtol=1e-12)
+    both = load + screwdyn.ConstantLoad([1, 0, 0, 0, 0])
+    assert_allclose(both.at(0.0), table[0] + [1, 0, 0, 0, 0])
+
+
+def test_pulse_is_respected_by_cvode() -> None:
+    # Oracle: impulse-momentum -- a short rectangular pulse F over tau gives momentum
+    # M v = F tau at its end (the bearings barely act during 0.3 us).
+    s = cases.paper1997_system()
+    f = np.array([100.0, 0, 0, 0, 0])
+    tau = 3e-7
+    for method in ("cvode-bdf", "average-acceleration"):
+        run = s.simulate(screwdyn.PulseLoad(f, tau), t_end=1e-6, dt=1e-7, method=method,
+                         rtol=1e-10, atol=1e-16)
+        v = run.velocity[3, 0]
+        assert_allclose(v, 100.0 * tau / s.rotor.mass, rtol=2e-2)
+
+
+# ----------------------------------------------------------------------------- the paper
+
+
+def test_paper_case_dominant_frequencies() -> None:
+    # Oracle: the paper's reported numbers (f_b ~ 2280 Hz in x, f_z ~ 420 Hz in z), with the
+    # tolerance of our documented choices (3 us pulse, zero clearance): 5% and 15%.
+    s = cases.paper1997_system()
+    run = s.simulate(cases.paper1997_impulse(), t_end=0.05, dt=1e-6)
+    fx = screwdyn.dominant_frequencies(run.time, run.displacement[:, 0], n=1)[0]
+    fz = screwdyn.dominant_frequencies(run.time, run.displacement[:, 2], n=1)[0]
+    assert_allclose(fx, 2280.0, rtol=0.05)
+    assert_allclose(fz, 420.0, rtol=0.15)
+
+
+# ----------------------------------------------------------------------------- failures
+
+
+def test_divergence_raises_solver_error_with_partial_run() -> None:
+    # Oracle: a load far beyond what Hertz contacts can carry must stop the run, not NaN.
+    s = cases.paper1997_system()
+    with pytest.raises(screwdyn.SolverError) as info:
+        s.simulate(screwdyn.ConstantLoad([-5e7, 0, 0, 0, 0]), t_end=5e-3, dt=1e-6)
+    err = info.value
+    assert "diverged" in err.reason or "converge" in err.reason
+    assert 0 < err.time < 5e-3
+    assert err.state.shape == (10,)
+    assert err.partial is not None and err.partial.time[-1] <= err.time
+    assert np.all(np.isfinite(err.partial.displacement))
+
+
+def test_fixed_point_non_convergence_is_reported() -> None:
+    # Oracle: the fixed-point map of eq (49) contracts only if dt^2 K / (4 M) < 1; a stiff
+    # spring with a large step must raise, the Newton variant must not.
+    s = linear_system((1e12, 1e12, 1e12, 1e9, 1e9))
+    with pytest.raises(screwdyn.SolverError, match="did not converge"):
+        s.simulate(np.zeros(5), t_end=1e-3, dt=1e-5, initial_displacement=[1e-7, 0, 0, 0, 0])
+    run = s.simulate(np.zeros(5), t_end=1e-3, dt=1e-5, method="average-acceleration-newton",
+                     initial_displacement=[1e-7, 0, 0, 0, 0])
+    assert np.all(np.isfinite(run.displacement))
+
+
+def test_budgets_are_honoured() -> None:
+    s = cases.paper1997_system()
+    with pytest.raises(screwdyn.SolverError, match="step budget"):
+        s.simulate(cases.paper1997_impulse(), t_end=1e-2, dt=1e-6, max_steps=3000)
+    with pytest.raises(screwdyn.SolverError, match="wall-clock budget"):
+        s.simulate(cases.paper1997_impulse(), t_end=2.0, dt=1e-7, wall_time_limit=0.05,
+                   record_every=1000)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"t_end": -1.0}, "t_end"),
+        ({"dt": 0.0}, "dt"),
+        ({"dt": float("nan")}, "dt"),
+        ({"method": "euler"}, "method"),
+        ({"tol": -1.0}, "tol"),
+        ({"rtol": 0.0}, "rtol"),
+        ({"record_every": 0}, "record_every"),
+        ({"initial_displacement": [0, 0, 0]}, "initial_displacement"),
+        ({"load": [1, 2, 3]}, "f5"),
+        ({"load": [float("nan")] * 5}, "f5"),
+    ],
+)
+def test_bad_simulation_input(kwargs: dict, match: str) -> None:
+    s = cases.paper1997_system()
+    args = {"load": np.zeros(5), "t_end": 1e-4, "dt": 1e-6}
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        s.simulate(**args)
+
+
+def test_bad_system_input() -> None:
+    rb = screwdyn.bearings.nu205()
+    with pytest.raises(ValueError, match="mass"):
+        screwdyn.Rotor(mass=-1.0, inertia=1e-3, polar_inertia=1e-5)
+    with pytest.raises(ValueError, match="at least one"):
+        screwdyn.RotorSystem(cases.paper1997_rotor(), speed=1.0, supports=[])
+    with pytest.raises(TypeError, match="bearing"):
+        screwdyn.RotorSystem(cases.paper1997_rotor(), speed=1.0, supports=[("nu205", 0.1)])
+    with pytest.raises(ValueError, match="position"):
+        screwdyn.RotorSystem(cases.paper1997_rotor(), speed=1.0, supports=[(rb, float("inf"))])
+    s = screwdyn.RotorSystem(cases.paper1997_rotor(), speed=1.0, supports=[(rb, 0.0)])
+    with pytest.raises(ValueError, match="no support carries"):
+        s.equilibrium([0, 0, 10.0, 0, 0])
+    with pytest.raises(ValueError, match="symmetric"):
+        screwdyn.LinearSupport(np.triu(np.ones((5, 5))))
+
+
+# ----------------------------------------------------------------------------- threads, Ctrl-C
+
+
+def test_parallel_runs_in_threads_match_serial() -> None:
+    # Oracle: determinism -- runs release the GIL and share no mutable state.
+    s = cases.paper1997_system()
+    load = cases.paper1997_impulse()
+    serial = [s.simulate(load, t_end=5e-3, dt=1e-6, method=m).displacement
+              for m in ("average-acceleration", "cvode-bdf")]
+    out: dict[int, np.ndarray] = {}
+
+    def work(i: int, m: str) -> None:
+        out[i] = s.simulate(load, t_end=5e-3, dt=1e-6, method=m).displacement
+
+    threads = [threading.Thread(target=work, args=(i, m))
+               for i, m in enumerate(("average-acceleration", "cvode-bdf"))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for i in range(2):
+        assert np.array_equal(out[i], serial[i])
+
+
+def test_ctrl_c_interrupts_a_long_run_promptly() -> None:
+    # Oracle: behaviour -- SIGINT during a run that would take minutes raises
+    # KeyboardInterrupt within a second.
+    s = cases.paper1997_system()
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        s.simulate(cases.paper1997_impulse(), t_end=100.0, dt=1e-6, record_every=100000)
+    assert time.perf_counter() - t0 < 2.0
+
+
+def test_progress_callback_reports_fractions() -> None:
+    s = cases.paper1997_system()
+    seen: list[float] = []
+    s.simulate(cases.paper1997_impulse(), t_end=0.02, dt=1e-6, progress=seen.append)
+    assert seen and all(0 < f <= 1 for f in seen) and seen == sorted(seen)

@@ -1,0 +1,84 @@
+// C++ unit tests of the bearing models (each names its oracle).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "screwdyn/bearing.hpp"
+#include "screwdyn/errors.hpp"
+#include "screwdyn/hertz.hpp"
+
+using namespace screwdyn;
+
+namespace {
+BallBearing qj205(bool four = true) {
+  return BallBearing(13, 7.94e-3, 38.98e-3, 4.015e-3, 4.015e-3, 35.0 * kPi / 180.0, 0.0, four);
+}
+RollerBearing nu205(double rc = 0.0) { return RollerBearing(12, 6.5e-3, 6.5e-3, 39e-3, rc); }
+}  // namespace
+
+TEST_CASE("elliptic integrals: closed-form values") {
+  // Oracle: K(0) = E(0) = pi/2; K(1/2) = Gamma(1/4)^2 / (4 sqrt(pi)).
+  CHECK(hertz::elliptic_k(0.0) == doctest::Approx(kPi / 2).epsilon(1e-15));
+  CHECK(hertz::elliptic_e(0.0) == doctest::Approx(kPi / 2).epsilon(1e-15));
+  const double g = std::tgamma(0.25);
+  CHECK(hertz::elliptic_k(0.5) == doctest::Approx(g * g / (4 * std::sqrt(kPi))).epsilon(1e-14));
+  CHECK_THROWS_AS(hertz::elliptic_k(1.0), InvalidArgument);
+}
+
+TEST_CASE("delta* against Harris's table") {
+  // Oracle: Harris's table of dimensionless contact parameters.
+  CHECK(hertz::contact_parameters(0.9099).delta_star == doctest::Approx(0.6636).epsilon(2e-3));
+  CHECK(hertz::contact_parameters(0.5916).delta_star == doctest::Approx(0.9077).epsilon(2e-3));
+  CHECK_THROWS_AS(hertz::contact_parameters(1.0), InvalidArgument);
+}
+
+TEST_CASE("stiffness equals the finite-difference Jacobian") {
+  // Oracle: central differences of loads() (truncation ~1e-8 relative).
+  const BallBearing b = qj205();
+  const RollerBearing r = nu205();
+  Vec5 d;
+  d << 4e-6, -2e-6, 3e-6, 2e-5, -1e-5;
+  for (const Bearing* br : {static_cast<const Bearing*>(&b), static_cast<const Bearing*>(&r)}) {
+    const Mat5 k = br->stiffness(d, 0.3);
+    const double scale = k.cwiseAbs().maxCoeff();
+    for (int j = 0; j < 5; ++j) {
+      const double h = (j < 3 ? 1e-6 : 1e-5) * 1e-4;
+      Vec5 e = Vec5::Zero();
+      e[j] = h;
+      const Vec5 col = -(br->loads(d + e, 0.3) - br->loads(d - e, 0.3)) / (2 * h);
+      for (int i = 0; i < 5; ++i) CHECK(std::abs(col[i] - k(i, j)) <= 1e-5 * scale);
+    }
+  }
+}
+
+TEST_CASE("zero displacement, zero clearance: zero load") {
+  // Oracle: eqs (24) and (37).
+  CHECK(qj205().loads(Vec5::Zero(), 0.0).norm() == 0.0);
+  CHECK(nu205().loads(Vec5::Zero(), 0.0).norm() == 0.0);
+}
+
+TEST_CASE("Stribeck constant, line contact") {
+  // Oracle: Qmax = 4.08 Fr / Z for many rollers, zero clearance (Harris).
+  RollerBearing b(160, 1e-3, 2e-3, 0.2, 0.0);
+  Vec5 f = Vec5::Zero();
+  f[0] = 2e3;
+  const Vec5 d = b.static_displacement(f);
+  CHECK(b.element_loads(d, 0.0).maxCoeff() / (2e3 / 160) == doctest::Approx(4.08).epsilon(3e-3));
+}
+
+TEST_CASE("bad input throws InvalidArgument naming the argument") {
+  try {
+    RollerBearing(12, -1e-3, 6.5e-3, 39e-3);
+    FAIL("no exception");
+  } catch (const InvalidArgument& e) {
+    CHECK(std::string(e.what()).find("roller_diameter") != std::string::npos);
+  }
+  CHECK_THROWS_AS(RollerBearing(2, 6.5e-3, 6.5e-3, 39e-3), InvalidArgument);
+  CHECK_THROWS_AS(BallBearing(13, 7.94e-3, 38.98e-3, 3e-3, 4.015e-3, 0.6, 0.0, true),
+                  InvalidArgument);
+  CHECK_THROWS_AS(BallBearing(13, 7.94e-3, 38.98e-3, 4.015e-3, 4.015e-3, std::nan(""), 0.0, true),
+                  InvalidArgument);
+  Vec5 bad = Vec5::Zero();
+  bad[2] = std::nan("");
+  CHECK_THROWS_AS(qj205().loads(bad, 0.0), InvalidArgument);
+}

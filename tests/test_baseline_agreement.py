@@ -35,6 +35,7 @@ BEARINGS = {
 }
 
 SCALE = np.array([3e-5, 3e-5, 3e-5, 6e-4, 6e-4])  # m, m, m, rad, rad
+SCALE_AXIAL = np.array([3e-5, 3e-5, 1.5e-4, 6e-4, 6e-4])
 
 
 @pytest.mark.parametrize("name", sorted(BEARINGS))
@@ -43,8 +44,10 @@ def test_bearing_loads_and_stiffness_agree(name: str) -> None:
     p = bn.params_from_engine(b)
     rng = np.random.default_rng(20260)
     loaded = 0
-    for _ in range(200):
-        d = rng.normal(size=5) * SCALE
+    for i in range(300):
+        # every third sample with a large axial shift: the loaded angle of a contact set can
+        # change sign there, which a one-sided raceway arc must not carry
+        d = rng.normal(size=5) * (SCALE_AXIAL if i % 3 == 2 else SCALE)
         cage = float(rng.uniform(0.0, 2.0 * np.pi))
         f, k = bn.bearing_loads_stiffness(p, d, cage)
         assert k is not None

@@ -371,3 +371,46 @@ def test_progress_callback_reports_fractions() -> None:
     seen: list[float] = []
     s.simulate(cases.paper1997_impulse(), t_end=0.02, dt=1e-6, progress=seen.append)
     assert seen and all(0 < f <= 1 for f in seen) and seen == sorted(seen)
+
+
+# ----------------------------------------------------------------------------- studies
+
+
+def test_ideal_support_loads_statics() -> None:
+    # Oracle: statics -- the ideal reactions plus the external load have zero resultant force
+    # and zero moment about the CG.
+    from screwdyn.studies import ideal_support_loads
+
+    s = cases.paper1997_system()
+    f = np.array([[-612.24, 101.03, 255.80, 6.77, 41.67], [100.0, -50.0, 0.0, -3.0, 2.0]])
+    r = ideal_support_loads(s, f)
+    zs = s.support_positions
+    for k in range(2):
+        total = s._core.external_force(f[k]).copy()
+        for j in range(3):
+            rf = r[k, j]
+            total += [rf[0], rf[1], rf[2], rf[3] - zs[j] * rf[1], rf[4] + zs[j] * rf[0]]
+        assert_allclose(total, 0.0, atol=1e-9)
+
+
+def test_coupled_bearing_forces_match_ideal_for_slow_loads() -> None:
+    # Oracle: quasi-statics -- on two radial supports (statically determinate) a load varying
+    # far below the natural frequencies (50 Hz against > 2 kHz), started from its static
+    # equilibrium, is carried like a static load: coupled and ideal reactions agree to 1%.
+    from screwdyn.studies import coupled_vs_ideal
+
+    rb = screwdyn.bearings.nu205()
+    s = screwdyn.RotorSystem(cases.paper1997_rotor(), speed=0.0,
+                             supports=[(rb, 79.5e-3), (rb, -72e-3)], load_position=48e-3)
+    # a fine table: the slope kinks of linear interpolation would ring the undamped rotor
+    angle = np.linspace(0, 2 * np.pi, 4097)
+    table = np.outer(1.5 + np.cos(angle), [-300.0, 50.0, 0.0, 10.0, 20.0])
+    load = screwdyn.PeriodicLoad(angle, table, speed=2 * np.pi * 50)
+    q0 = s.equilibrium(load.at(0.0))
+    # tol = 1e-10: with the paper's eq (49) epsilon = 1e-3 the accepted iterates leave an
+    # error of ~(dt w)^2/4 * 1e-3 |q| per step that rings the undamped rotor by ~2% here
+    # (docs/theory.md).
+    cmp_ = coupled_vs_ideal(s, load, t_end=0.02, dt=2e-6, initial_displacement=q0, tol=1e-10)
+    assert_allclose(cmp_.peak_ratio[:, :2], 1.0, rtol=1e-2)
+    err = np.abs(cmp_.coupled[:, :, :2] - cmp_.ideal[:, :, :2]).max()
+    assert err < 1e-2 * np.abs(cmp_.ideal).max()

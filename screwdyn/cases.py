@@ -59,13 +59,13 @@ def paper1997_system(speed_rpm: float = 3600.0, radial_clearance: float = 0.0,
                               "ball QJ205"])
 
 
-def paper1997_impulse(duration: float = 3e-6) -> PulseLoad:
+def paper1997_impulse(duration: float = 2e-6) -> PulseLoad:
     """Table 3 as a rectangular pulse at the suction-plane centre.
 
     The paper calls the Table 3 loads "impulse excitations" without stating their time shape;
-    screwdyn applies them as a rectangular pulse of ``duration`` seconds (default 3 us,
-    i.e. three steps of the paper's 1 us integration) from t = 0.  The dominant frequencies of
+    screwdyn applies them as a rectangular pulse of ``duration`` seconds (default 2 us,
+    i.e. two steps of the paper's 1 us integration) from t = 0.  The dominant frequencies of
     the free response depend on the pulse because Hertzian contacts stiffen with load; see
-    docs/theory.md for the scan that motivates 3 us.
+    docs/theory.md for the scan that motivates 2 us.
     """
     return PulseLoad(PAPER1997_IMPULSE, duration=duration)

@@ -244,14 +244,14 @@ def test_pulse_is_respected_by_cvode() -> None:
 
 
 def test_paper_case_dominant_frequencies() -> None:
-    # Oracle: the paper's reported numbers (f_b ~ 2280 Hz in x, f_z ~ 420 Hz in z), with the
-    # tolerance of our documented choices (3 us pulse, zero clearance): 5% and 15%.
+    # Oracle: the paper's reported numbers (f_b ~ 2280 Hz in x, f_z ~ 420 Hz in z), within 5%:
+    # the pulse length (2 us) and zero clearance are our documented choices (docs/theory.md).
     s = cases.paper1997_system()
     run = s.simulate(cases.paper1997_impulse(), t_end=0.05, dt=1e-6)
     fx = screwdyn.dominant_frequencies(run.time, run.displacement[:, 0], n=1)[0]
     fz = screwdyn.dominant_frequencies(run.time, run.displacement[:, 2], n=1)[0]
     assert_allclose(fx, 2280.0, rtol=0.05)
-    assert_allclose(fz, 420.0, rtol=0.15)
+    assert_allclose(fz, 420.0, rtol=0.05)
 
 
 # ----------------------------------------------------------------------------- failures

@@ -79,11 +79,11 @@ void validate_dynamics(Report& r) {
             "closed form");
   }
 
-  r.section("Paper working case: Table 3 as a 3 us pulse, 3600 rpm, 0.1 s at dt = 1 us");
+  r.section("Paper working case: Table 3 as a 2 us pulse, 3600 rpm, 0.1 s at dt = 1 us");
   const RotorSystem s = paper_system();
   Vec5 f;
   f << -612.24, 101.03, 255.80, 6.77, 41.67;
-  PulseLoad pulse(f, 3e-6);
+  PulseLoad pulse(f, 2e-6);
   SimulationOptions o;
   o.t_end = 0.1;
   o.dt = 1e-6;
@@ -94,7 +94,7 @@ void validate_dynamics(Report& r) {
          static_cast<double>(res.stats.nonlinear_iterations) / res.stats.steps, "");
   r.check("f_b: dominant frequency of x, Hz", dominant_frequency(res, 0), 2280.0, 0.05,
           "paper: about 2280 Hz");
-  r.check("f_z: dominant frequency of z, Hz", dominant_frequency(res, 2), 420.0, 0.15,
+  r.check("f_z: dominant frequency of z, Hz", dominant_frequency(res, 2), 420.0, 0.05,
           "paper: about 420 Hz");
   r.info("f_i: dominant frequency of phi, Hz", dominant_frequency(res, 4, 5000.0),
          "paper: 'higher rocking frequency', not given");

@@ -1,0 +1,146 @@
+"""Results files: exact round trip, atomic writes, damaged files, CSV and xarray views."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+import pytest
+
+from screwdyn import results
+
+
+@dataclass
+class FakeRun:
+    """Stand-in with exactly the attributes of screwdyn.Run that results.py uses."""
+
+    time: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    bearing_loads: np.ndarray
+    support_positions: np.ndarray
+    support_names: list[str]
+    method: str = "average-acceleration"
+    stats: dict[str, Any] = field(default_factory=dict)
+
+
+def fake_run(n: int = 57, seed: int = 1) -> FakeRun:
+    rng = np.random.default_rng(seed)
+    return FakeRun(time=np.linspace(0.0, 1e-3, n), displacement=rng.normal(size=(n, 5)) * 1e-6,
+                   velocity=rng.normal(size=(n, 5)), bearing_loads=rng.normal(size=(n, 3, 5)) * 1e3,
+                   support_positions=np.array([79.5e-3, -72e-3, -87e-3]),
+                   support_names=["suction", "discharge", "thrust"],
+                   stats={"steps": n - 1, "wall_time": 0.125, "note": "x"})
+
+
+def test_round_trip_is_exact(tmp_path: Path) -> None:
+    # Oracle: bit-for-bit equality of every array and field after save/load.
+    run = fake_run()
+    case = {"rotor": {"mass": 2.138}, "case": {"name": "t"}}
+    path = results.save_run(run, tmp_path / "run.h5", case=case)
+    back = results.load_run(path)
+    for name in ("time", "displacement", "velocity", "bearing_loads", "support_positions"):
+        a, b = getattr(run, name), getattr(back, name)
+        assert b.dtype == np.float64 and b.flags.c_contiguous
+        np.testing.assert_array_equal(a, b)
+    assert back.support_names == run.support_names
+    assert back.method == run.method
+    assert back.stats == run.stats
+    assert back.case == case
+    # and the round trip of the round trip
+    path2 = back.save(tmp_path / "again.h5")
+    back2 = results.load_run(path2)
+    np.testing.assert_array_equal(back2.bearing_loads, run.bearing_loads)
+    assert back2.case == case
+
+
+def test_file_is_self_describing(tmp_path: Path) -> None:
+    # Oracle: the documented layout -- dims and units on every array.
+    path = results.save_run(fake_run(), tmp_path / "run.h5")
+    with h5py.File(path, "r") as h5:
+        assert h5.attrs["format"] == "screwdyn-run" and bool(h5.attrs["complete"])
+        assert list(h5["bearing_loads"].attrs["dims"]) == ["time", "support", "dof"]
+        assert list(h5["displacement"].attrs["units"]) == ["m", "m", "m", "rad", "rad"]
+        assert h5["time"].attrs["units"] == "s"
+
+
+def test_failure_mid_write_leaves_old_file_and_no_temp(tmp_path: Path,
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    # Oracle: after an injected failure the previous complete file is unchanged and no
+    # temporary or partial file is left in the directory.
+    target = tmp_path / "run.h5"
+    old = fake_run(seed=1)
+    results.save_run(old, target)
+    real_write = results._write_dataset
+
+    def failing(h5: Any, name: str, *args: Any, **kwargs: Any) -> None:
+        if name == "bearing_loads":
+            raise KeyboardInterrupt  # like Ctrl-C halfway through the file
+        real_write(h5, name, *args, **kwargs)
+
+    monkeypatch.setattr(results, "_write_dataset", failing)
+    with pytest.raises(KeyboardInterrupt):
+        results.save_run(fake_run(seed=2), target)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.h5"]
+    np.testing.assert_array_equal(results.load_run(target).displacement, old.displacement)
+
+    with pytest.raises(KeyboardInterrupt):
+        results.save_run(fake_run(seed=2), tmp_path / "new.h5")
+    assert not (tmp_path / "new.h5").exists()
+
+
+def test_incomplete_and_garbage_files_are_rejected(tmp_path: Path) -> None:
+    # Oracle: files that are not complete run files raise ValueError naming the file.
+    path = results.save_run(fake_run(), tmp_path / "run.h5")
+    with h5py.File(path, "a") as h5:
+        h5.attrs["complete"] = False
+    with pytest.raises(ValueError, match="incomplete"):
+        results.load_run(path)
+    garbage = tmp_path / "garbage.h5"
+    garbage.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\x00" * 40)
+    with pytest.raises(ValueError, match="garbage.h5"):
+        results.load_run(garbage)
+    truncated = tmp_path / "truncated.h5"
+    truncated.write_bytes((tmp_path / "run.h5").read_bytes()[:300])
+    with pytest.raises(ValueError, match="truncated.h5"):
+        results.load_run(truncated)
+    with pytest.raises(FileNotFoundError):
+        results.load_run(tmp_path / "missing.h5")
+
+
+def test_bad_runs_are_rejected(tmp_path: Path) -> None:
+    # Oracle: a wrong shape is named with the attribute and its shape.
+    run = fake_run()
+    run.velocity = run.velocity[:, :4]
+    with pytest.raises(ValueError, match=r"run\.velocity"):
+        results.save_run(run, tmp_path / "x.h5")
+    with pytest.raises(TypeError, match="time"):
+        results.save_run(object(), tmp_path / "x.h5")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_csv_headline_table(tmp_path: Path) -> None:
+    # Oracle: values computed directly with numpy, written with full precision.
+    run = fake_run()
+    results.save_run(run, tmp_path / "run.h5", csv=True)
+    with open(tmp_path / "run.csv", newline="") as fh:
+        rows = {r["quantity"]: r for r in csv.DictReader(fh)}
+    assert len(rows) == 5 + 3 * 5
+    assert float(rows["displacement.x"]["peak_abs"]) == np.max(np.abs(run.displacement[:, 0]))
+    assert float(rows["bearing_loads.thrust.fz"]["rms"]) == pytest.approx(
+        np.sqrt(np.mean(run.bearing_loads[:, 2, 2] ** 2)), rel=1e-15)
+
+
+def test_to_xarray_labels() -> None:
+    # Oracle: labelled selection returns the same numbers as positional indexing.
+    run = fake_run()
+    ds = results.to_xarray(run)
+    assert ds["bearing_loads"].dims == ("time", "support", "dof")
+    np.testing.assert_array_equal(
+        ds["bearing_loads"].sel(support="discharge", dof="y").values, run.bearing_loads[:, 1, 1])
+    np.testing.assert_array_equal(ds["displacement"].sel(dof="phi").values,
+                                  run.displacement[:, 4])

@@ -1,0 +1,792 @@
+"""Case files: a TOML description of one compressor and one simulation, and its typed form.
+
+A case file has the tables ``[case]``, ``[rotor]``, ``[operation]``, ``[bearings.<name>]``,
+``[geometry]``, ``[ports]``, ``[pressures]``, ``[excitation]``, ``[integrator]`` and
+``[outputs]``.  Every field is optional and defaults to the seed paper's working case
+(Tables 1-3); ``docs/casefile.md`` lists each field with its unit.  Values are SI (m, kg, s,
+N, Pa, rad); the one exception is a field whose name says its unit (``speed_rpm``).
+
+Use from Python::
+
+    cfg = screwdyn.casefile.load_case("examples/paper1997.toml")
+    cfg = cfg.with_value("bearings.suction.n_rollers", 14)
+    run = screwdyn.casefile.run_case(cfg)
+
+Bad input raises :class:`CaseError` (a ``ValueError``) with a one-line message naming the
+file, the field path and the value, e.g.
+``mycase.toml: bearings.suction.n_rollers = -3: expected an integer >= 1``.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+import sys
+from collections.abc import Callable, Mapping
+from dataclasses import MISSING, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+__all__ = [
+    "BEARING_PRESETS",
+    "BearingConfig",
+    "CaseConfig",
+    "CaseError",
+    "ExcitationConfig",
+    "GeometryConfig",
+    "IntegratorConfig",
+    "OperationConfig",
+    "OutputsConfig",
+    "PortsConfig",
+    "PressuresConfig",
+    "RotorConfig",
+    "build_bearing",
+    "build_compressor",
+    "build_load",
+    "build_system",
+    "load_case",
+    "parse_case",
+    "run_case",
+    "schema_rows",
+]
+
+
+class CaseError(ValueError):
+    """Bad case input; the message names the file, the field path and the value."""
+
+    def __init__(self, source: str, path: str, value: Any, reason: str) -> None:
+        self.source = source
+        self.path = path
+        self.value = value
+        self.reason = reason
+        shown = _short_repr(value)
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}{path} = {shown}: {reason}" if path
+                         else f"{where}{reason}")
+
+
+def _short_repr(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 200 else text[:197] + "..."
+
+
+# --------------------------------------------------------------------------- field schema
+
+def _f(default: Any, unit: str, doc: str, kind: str, *, minimum: float | None = None,
+       strict: bool = False, choices: tuple[str, ...] = (), numeric: bool | None = None) -> Any:
+    """A dataclass field with its unit, documentation and validation rule."""
+    meta = {"unit": unit, "doc": doc, "kind": kind, "minimum": minimum, "strict": strict,
+            "choices": choices,
+            "numeric": kind in ("float", "int") if numeric is None else numeric}
+    if isinstance(default, (list, dict)):
+        return field(default_factory=lambda d=default: copy.deepcopy(d), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+def _coerce(value: Any, meta: Mapping[str, Any], path: str, source: str) -> Any:
+    """Check one value against its field's rule; return it in canonical form."""
+    kind = meta["kind"]
+
+    def bad(reason: str) -> CaseError:
+        return CaseError(source, path, value, reason)
+
+    def check_number(x: float) -> None:
+        if not math.isfinite(x):
+            raise bad("expected a finite number")
+        lo = meta["minimum"]
+        if lo is not None:
+            if meta["strict"] and not x > lo:
+                raise bad(f"expected a number > {lo:g}")
+            if not meta["strict"] and not x >= lo:
+                raise bad(f"expected a number >= {lo:g}")
+
+    if value is None:
+        return None
+    if kind == "float":
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer,
+                                                             np.floating)):
+            raise bad("expected a number")
+        x = float(value)
+        check_number(x)
+        return x
+    if kind == "int":
+        if isinstance(value, bool):
+            raise bad("expected an integer")
+        if isinstance(value, (float, np.floating)) and float(value).is_integer():
+            value = int(value)
+        if not isinstance(value, (int, np.integer)):
+            raise bad("expected an integer")
+        n = int(value)
+        lo = meta["minimum"]
+        if lo is not None and n < lo:
+            raise bad(f"expected an integer >= {lo:g}")
+        return n
+    if kind == "bool":
+        if not isinstance(value, bool):
+            raise bad("expected true or false")
+        return value
+    if kind == "str":
+        if not isinstance(value, str):
+            raise bad("expected a string")
+        if meta["choices"] and value not in meta["choices"]:
+            raise bad("expected one of " + ", ".join(repr(c) for c in meta["choices"]))
+        return value
+    if kind == "vec5":
+        if not isinstance(value, (list, tuple)) or len(value) != 5:
+            raise bad("expected a list of 5 numbers [fx, fy, fz, mx, my]")
+        out = []
+        for i, v in enumerate(value):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise CaseError(source, f"{path}[{i}]", v, "expected a finite number")
+            out.append(float(v))
+        return out
+    if kind == "strlist":
+        if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+            raise bad("expected a list of strings")
+        for v in value:
+            if meta["choices"] and v not in meta["choices"]:
+                raise bad(f"unknown entry {v!r}; expected entries from "
+                          + ", ".join(repr(c) for c in meta["choices"]))
+        return list(value)
+    if kind == "table":
+        if not isinstance(value, dict):
+            raise bad("expected a table")
+        return dict(value)
+    raise AssertionError(kind)  # pragma: no cover
+
+
+def _parse_section(cls: type, raw: Any, path: str, source: str) -> Any:
+    if not isinstance(raw, Mapping):
+        raise CaseError(source, path, raw, "expected a table")
+    known = {f.name: f for f in fields(cls)}
+    for key in raw:
+        if key not in known:
+            raise CaseError(source, f"{path}.{key}", raw[key],
+                            "unknown field; expected one of " + ", ".join(known))
+    kwargs = {name: _coerce(raw[name], f.metadata, f"{path}.{name}", source)
+              for name, f in known.items() if name in raw}
+    obj = cls(**kwargs)
+    check = getattr(obj, "_check", None)
+    if check is not None:
+        check(path, source)
+    return obj
+
+
+def _section_dict(obj: Any) -> dict[str, Any]:
+    """Fields that are not None, in declaration order."""
+    out: dict[str, Any] = {}
+    for f in fields(obj):
+        v = getattr(obj, f.name)
+        if v is not None:
+            out[f.name] = copy.deepcopy(v)
+    return out
+
+
+# --------------------------------------------------------------------------- sections
+
+@dataclass(frozen=True)
+class CaseInfo:
+    """``[case]``: what this case is."""
+
+    name: str = _f("case", "", "short name, used in output file names", "str")
+    description: str = _f("", "", "free text", "str")
+
+
+@dataclass(frozen=True)
+class RotorConfig:
+    """``[rotor]``: the rigid rotor (paper Table 2)."""
+
+    mass: float = _f(2.138, "kg", "rotor mass", "float", minimum=0.0, strict=True)
+    inertia: float = _f(4.41e-4, "kg m^2", "moment of inertia about the x and y axes",
+                        "float", minimum=0.0, strict=True)
+    polar_inertia: float = _f(1.0e-5, "kg m^2", "moment of inertia about the z axis",
+                              "float", minimum=0.0, strict=True)
+
+
+@dataclass(frozen=True)
+class OperationConfig:
+    """``[operation]``: speed and where the external load acts."""
+
+    speed: float | None = _f(None, "rad/s", "male rotor speed (give this or speed_rpm)",
+                             "float", minimum=0.0, strict=True)
+    speed_rpm: float | None = _f(None, "rpm", "male rotor speed in rev/min (default 3600 "
+                                 "when neither is given)", "float", minimum=0.0, strict=True)
+    load_position: float = _f(48e-3, "m", "axial position where the external load acts, "
+                              "from the centre of gravity, suction side + (the suction "
+                              "plane of the paper's rotor)", "float")
+
+    def _check(self, path: str, source: str) -> None:
+        if self.speed is not None and self.speed_rpm is not None:
+            raise CaseError(source, f"{path}.speed_rpm", self.speed_rpm,
+                            "give either speed (rad/s) or speed_rpm, not both")
+
+    @property
+    def speed_rad_s(self) -> float:
+        """The speed in rad/s."""
+        if self.speed is not None:
+            return self.speed
+        rpm = 3600.0 if self.speed_rpm is None else self.speed_rpm
+        return rpm * 2.0 * math.pi / 60.0
+
+
+ROLLER_FIELDS = ("n_rollers", "roller_diameter", "effective_length")
+BALL_FIELDS = ("n_balls", "ball_diameter", "inner_groove_radius", "outer_groove_radius",
+               "contact_angle", "four_point")
+
+BEARING_PRESETS: dict[str, dict[str, Any]] = {
+    # Paper Table 1, converted to SI.
+    "nu205": {"type": "roller", "n_rollers": 12, "roller_diameter": 6.5e-3,
+              "effective_length": 6.5e-3, "pitch_diameter": 39.0e-3, "radial_clearance": 0.0},
+    "qj205": {"type": "ball", "n_balls": 13, "ball_diameter": 7.94e-3,
+              "pitch_diameter": 38.98e-3, "inner_groove_radius": 4.015e-3,
+              "outer_groove_radius": 4.015e-3, "contact_angle": math.radians(35.0),
+              "radial_clearance": 0.0, "four_point": True},
+}
+
+
+@dataclass(frozen=True)
+class BearingConfig:
+    """``[bearings.<name>]``: one support.  A preset fills every parameter not given."""
+
+    position: float = _f(MISSING, "m", "axial position from the centre of gravity, "
+                         "suction side + (required)", "float")
+    preset: str | None = _f(None, "", "Table 1 bearing: 'nu205' (roller) or 'qj205' "
+                            "(four-point ball)", "str", choices=tuple(BEARING_PRESETS))
+    type: str | None = _f(None, "", "'roller' or 'ball' (implied by the preset)", "str",
+                          choices=("roller", "ball"))
+    radial_clearance: float | None = _f(None, "m", "radial clearance r_c", "float",
+                                        minimum=0.0)
+    pitch_diameter: float | None = _f(None, "m", "pitch diameter d_m", "float", minimum=0.0,
+                                      strict=True)
+    n_rollers: int | None = _f(None, "", "number of rollers (roller)", "int", minimum=1)
+    roller_diameter: float | None = _f(None, "m", "roller diameter D (roller)", "float",
+                                       minimum=0.0, strict=True)
+    effective_length: float | None = _f(None, "m", "roller effective length l (roller)",
+                                        "float", minimum=0.0, strict=True)
+    n_balls: int | None = _f(None, "", "number of balls (ball)", "int", minimum=1)
+    ball_diameter: float | None = _f(None, "m", "ball diameter D (ball)", "float",
+                                     minimum=0.0, strict=True)
+    inner_groove_radius: float | None = _f(None, "m", "inner groove radius r_i (ball)",
+                                           "float", minimum=0.0, strict=True)
+    outer_groove_radius: float | None = _f(None, "m", "outer groove radius r_o (ball)",
+                                           "float", minimum=0.0, strict=True)
+    contact_angle: float | None = _f(None, "rad", "unloaded contact angle alpha_0 (ball)",
+                                     "float", minimum=0.0)
+    four_point: bool | None = _f(None, "", "two opposed contact sets (ball; qj205: true)",
+                                 "bool")
+
+    @property
+    def kind(self) -> str:
+        """'roller' or 'ball'."""
+        if self.type is not None:
+            return self.type
+        return str(BEARING_PRESETS[str(self.preset)]["type"])
+
+    def parameters(self) -> dict[str, Any]:
+        """Constructor keywords of the engine bearing: preset values, then the ones given."""
+        params: dict[str, Any] = {}
+        if self.preset is not None:
+            params.update({k: v for k, v in BEARING_PRESETS[self.preset].items()
+                           if k != "type"})
+        for name in ("radial_clearance", "pitch_diameter", *ROLLER_FIELDS, *BALL_FIELDS):
+            v = getattr(self, name)
+            if v is not None:
+                params[name] = v
+        return params
+
+    def _check(self, path: str, source: str) -> None:
+        if self.preset is None and self.type is None:
+            raise CaseError(source, f"{path}.type", None,
+                            "give a preset ('nu205', 'qj205') or a type ('roller', 'ball')")
+        if self.preset is not None and self.type is not None and self.type != self.kind_of(
+                self.preset):
+            raise CaseError(source, f"{path}.type", self.type,
+                            f"preset {self.preset!r} is a {self.kind_of(self.preset)} bearing")
+        kind = self.kind
+        wrong = BALL_FIELDS if kind == "roller" else ROLLER_FIELDS
+        for name in wrong:
+            if getattr(self, name) is not None:
+                raise CaseError(source, f"{path}.{name}", getattr(self, name),
+                                f"not a parameter of a {kind} bearing")
+        if self.preset is None:
+            need = ("pitch_diameter", *(ROLLER_FIELDS if kind == "roller"
+                                        else BALL_FIELDS[:5]))
+            for name in need:
+                if getattr(self, name) is None:
+                    raise CaseError(source, f"{path}.{name}", None,
+                                    f"required for a {kind} bearing without a preset")
+
+    @staticmethod
+    def kind_of(preset: str) -> str:
+        return str(BEARING_PRESETS[preset]["type"])
+
+
+def _default_bearings() -> dict[str, BearingConfig]:
+    # Paper Table 2: suction roller, discharge roller, four-point ball bearing.
+    return {"suction": BearingConfig(position=79.5e-3, preset="nu205"),
+            "discharge": BearingConfig(position=-72e-3, preset="nu205"),
+            "thrust": BearingConfig(position=-87e-3, preset="qj205")}
+
+
+@dataclass(frozen=True)
+class GeometryConfig:
+    """``[geometry]``: the rotor pair.  ``source`` picks the paper's, generated or tabulated."""
+
+    source: str = _f("paper1997", "", "'paper1997' (the paper's 6/7 pair), 'generated' "
+                     "(screwdyn.generate_rotors) or 'tabulated' (profile files)", "str",
+                     choices=("paper1997", "generated", "tabulated"))
+    male_lobes: int | None = _f(None, "", "lobes of the male rotor (generated, tabulated)",
+                                "int", minimum=1)
+    female_lobes: int | None = _f(None, "", "lobes of the female rotor (generated, "
+                                  "tabulated)", "int", minimum=1)
+    center_distance: float | None = _f(None, "m", "distance between rotor axes", "float",
+                                       minimum=0.0, strict=True)
+    male_profile: str | None = _f(None, "", "file of one male lobe: columns theta (rad), "
+                                  "radius (m); relative to the case file (tabulated)", "str")
+    female_profile: str | None = _f(None, "", "same for the female rotor (tabulated)", "str")
+    length: float | None = _f(None, "m", "rotor length (paper: 96e-3)", "float", minimum=0.0,
+                              strict=True)
+    wrap_angle: float | None = _f(None, "rad", "male wrap angle (paper: 3.7385)", "float",
+                                  minimum=0.0, strict=True)
+    generator: dict[str, Any] = _f({}, "", "extra keywords passed to "
+                                   "screwdyn.generate_rotors (generated)", "table",
+                                   numeric=False)
+
+    def _check(self, path: str, source: str) -> None:
+        need: tuple[str, ...] = ()
+        if self.source == "generated":
+            need = ("male_lobes", "female_lobes", "center_distance")
+        elif self.source == "tabulated":
+            need = ("male_lobes", "female_lobes", "center_distance", "male_profile",
+                    "female_profile")
+        for name in need:
+            if getattr(self, name) is None:
+                raise CaseError(source, f"{path}.{name}", None,
+                                f"required when geometry.source = {self.source!r}")
+        for key, value in self.generator.items():
+            if isinstance(value, (dict, list)):
+                raise CaseError(source, f"{path}.generator.{key}", value,
+                                "expected a number, string or boolean")
+
+
+@dataclass(frozen=True)
+class PortsConfig:
+    """``[ports]``: port timing in male rotor angle (defaults: the paper compressor's)."""
+
+    suction_close: float | None = _f(None, "rad", "male angle where the suction port closes",
+                                     "float", minimum=0.0)
+    discharge_open: float | None = _f(None, "rad", "male angle where the discharge port "
+                                      "opens", "float", minimum=0.0)
+
+    def _check(self, path: str, source: str) -> None:
+        if (self.suction_close is not None and self.discharge_open is not None
+                and not self.discharge_open > self.suction_close):
+            raise CaseError(source, f"{path}.discharge_open", self.discharge_open,
+                            "must be after suction_close")
+
+
+@dataclass(frozen=True)
+class PressuresConfig:
+    """``[pressures]``: gas pressures (defaults: the paper compressor's)."""
+
+    suction: float | None = _f(None, "Pa", "suction pressure (absolute)", "float",
+                               minimum=0.0, strict=True)
+    discharge: float | None = _f(None, "Pa", "discharge pressure (absolute)", "float",
+                                 minimum=0.0, strict=True)
+    polytropic_index: float | None = _f(None, "", "polytropic index n of p V^n = const",
+                                        "float", minimum=1.0)
+
+
+EXCITATIONS = ("impulse", "pulse", "constant", "compression", "none")
+
+
+@dataclass(frozen=True)
+class ExcitationConfig:
+    """``[excitation]``: the external load on the rotor, applied at load_position."""
+
+    type: str = _f("impulse", "", "'impulse' (paper Table 3), 'pulse', 'constant', "
+                   "'compression' (loads of the compressor) or 'none'", "str",
+                   choices=EXCITATIONS)
+    force: list[float] | None = _f(None, "N, N m", "[fx, fy, fz, mx, my] of a pulse or "
+                                   "constant load; impulse: default Table 3", "vec5",
+                                   numeric=False)
+    duration: float | None = _f(None, "s", "pulse length (impulse: the preset's)", "float",
+                                minimum=0.0, strict=True)
+    rotor: str = _f("male", "", "which rotor's compression loads ('male' or 'female')", "str",
+                    choices=("male", "female"))
+    n_angles: int = _f(181, "", "male angles per period for the compression loads", "int",
+                       minimum=3)
+
+    def _check(self, path: str, source: str) -> None:
+        if self.type in ("pulse", "constant") and self.force is None:
+            raise CaseError(source, f"{path}.force", None,
+                            f"required when excitation.type = {self.type!r}")
+        if self.type == "pulse" and self.duration is None:
+            raise CaseError(source, f"{path}.duration", None,
+                            "required when excitation.type = 'pulse'")
+
+
+METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
+
+
+@dataclass(frozen=True)
+class IntegratorConfig:
+    """``[integrator]``: how the equations of motion are integrated."""
+
+    method: str = _f("average-acceleration", "", "integrator", "str", choices=METHODS)
+    t_end: float = _f(0.05, "s", "simulated time", "float", minimum=0.0, strict=True)
+    dt: float = _f(1e-6, "s", "time step (fixed-step methods) or output interval (CVODE)",
+                   "float", minimum=0.0, strict=True)
+    rtol: float = _f(1e-8, "", "relative tolerance (CVODE)", "float", minimum=0.0,
+                     strict=True)
+    atol: float = _f(1e-12, "", "absolute tolerance (CVODE), in the state's SI units",
+                     "float", minimum=0.0, strict=True)
+    tol: float = _f(1e-3, "", "epsilon of the eq (49) convergence test", "float", minimum=0.0,
+                    strict=True)
+
+    def _check(self, path: str, source: str) -> None:
+        if self.dt >= self.t_end:
+            raise CaseError(source, f"{path}.dt", self.dt, f"must be < t_end = {self.t_end:g}")
+
+
+PLOTS = ("response", "orbit", "spectrum", "bearing_loads")
+
+
+@dataclass(frozen=True)
+class OutputsConfig:
+    """``[outputs]``: what ``screwdyn run`` writes into its output directory."""
+
+    results: str = _f("run.h5", "", "results file name (HDF5)", "str")
+    csv: bool = _f(True, "", "also write the headline table as CSV", "bool")
+    plots: list[str] = _f(list(PLOTS), "", "figures to draw: " + ", ".join(PLOTS), "strlist",
+                          choices=PLOTS, numeric=False)
+    orbit_station: float = _f(0.0, "m", "axial station of the orbit plot", "float")
+
+
+SECTIONS: dict[str, type] = {
+    "case": CaseInfo, "rotor": RotorConfig, "operation": OperationConfig,
+    "geometry": GeometryConfig, "ports": PortsConfig, "pressures": PressuresConfig,
+    "excitation": ExcitationConfig, "integrator": IntegratorConfig, "outputs": OutputsConfig,
+}
+
+
+@dataclass(frozen=True)
+class CaseConfig:
+    """A whole case: the typed form of a case file.  Build with :func:`parse_case`."""
+
+    case: CaseInfo = field(default_factory=CaseInfo)
+    rotor: RotorConfig = field(default_factory=RotorConfig)
+    operation: OperationConfig = field(default_factory=OperationConfig)
+    bearings: dict[str, BearingConfig] = field(default_factory=_default_bearings)
+    geometry: GeometryConfig = field(default_factory=GeometryConfig)
+    ports: PortsConfig = field(default_factory=PortsConfig)
+    pressures: PressuresConfig = field(default_factory=PressuresConfig)
+    excitation: ExcitationConfig = field(default_factory=ExcitationConfig)
+    integrator: IntegratorConfig = field(default_factory=IntegratorConfig)
+    outputs: OutputsConfig = field(default_factory=OutputsConfig)
+    base_dir: str = "."
+    source: str = "<case>"
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain nested dict (TOML/JSON-able) that :func:`parse_case` turns back into this."""
+        out: dict[str, Any] = {}
+        for name in SECTIONS:
+            out[name] = _section_dict(getattr(self, name))
+        out["bearings"] = {k: _section_dict(b) for k, b in self.bearings.items()}
+        return out
+
+    def with_value(self, path: str, value: Any) -> CaseConfig:
+        """A copy with the field at dotted ``path`` (e.g. ``rotor.mass``) set to ``value``."""
+        return self.with_values({path: value})
+
+    def with_values(self, values: Mapping[str, Any]) -> CaseConfig:
+        """A copy with several dotted fields set; the result is validated again."""
+        data = self.to_dict()
+        for path, value in values.items():
+            parts = path.split(".")
+            _field_meta(self, path)  # raises on unknown paths
+            node = data
+            for part in parts[:-1]:
+                node = node.setdefault(part, {})
+            node[parts[-1]] = value
+        return parse_case(data, source=self.source, base_dir=self.base_dir)
+
+
+def _field_meta(cfg: CaseConfig, path: str) -> Mapping[str, Any]:
+    """Metadata of the field at a dotted path; CaseError if there is no such field."""
+    parts = path.split(".")
+    if len(parts) == 3 and parts[0] == "bearings":
+        if parts[1] not in cfg.bearings:
+            raise CaseError(cfg.source, path, None,
+                            "no such bearing; bearings are " + ", ".join(cfg.bearings))
+        cls: type = BearingConfig
+        name = parts[2]
+    elif len(parts) == 2 and parts[0] in SECTIONS:
+        cls, name = SECTIONS[parts[0]], parts[1]
+    else:
+        raise CaseError(cfg.source, path, None, "not a field of the case (expected "
+                        "section.field or bearings.<name>.field)")
+    for f in fields(cls):
+        if f.name == name:
+            return f.metadata
+    raise CaseError(cfg.source, path, None, "unknown field; expected one of "
+                    + ", ".join(f.name for f in fields(cls)))
+
+
+def numeric_field(cfg: CaseConfig, path: str) -> str:
+    """Check that ``path`` names a numeric field of ``cfg``; return its kind ('float'/'int')."""
+    meta = _field_meta(cfg, path)
+    if not meta["numeric"]:
+        raise CaseError(cfg.source, path, None, "not a numeric field")
+    return str(meta["kind"])
+
+
+def parse_case(data: Mapping[str, Any], source: str = "<case>",
+               base_dir: str | os.PathLike[str] = ".") -> CaseConfig:
+    """Validate a nested mapping (a parsed TOML file) and return the :class:`CaseConfig`.
+
+    Parameters
+    ----------
+    data : mapping
+        Tables as described in ``docs/casefile.md``.
+    source : str
+        Name used in error messages (the file name).
+    base_dir : path-like
+        Directory relative file names (profiles) are resolved against.
+    """
+    if not isinstance(data, Mapping):
+        raise CaseError(source, "", data, "a case must be a table of tables")
+    allowed = (*SECTIONS, "bearings")
+    for key in data:
+        if key not in allowed:
+            raise CaseError(source, key, data[key],
+                            "unknown section; expected one of " + ", ".join(allowed))
+    kwargs: dict[str, Any] = {name: _parse_section(cls, data[name], name, source)
+                              for name, cls in SECTIONS.items() if name in data}
+    if "bearings" in data:
+        raw = data["bearings"]
+        if not isinstance(raw, Mapping) or not raw:
+            raise CaseError(source, "bearings", raw, "expected a table of named bearings")
+        bearings = {}
+        for name, table in raw.items():
+            if isinstance(table, Mapping) and "position" not in table:
+                raise CaseError(source, f"bearings.{name}.position", None,
+                                "required (axial position in m)")
+            bearings[str(name)] = _parse_section(BearingConfig, table, f"bearings.{name}",
+                                                 source)
+        kwargs["bearings"] = bearings
+    return CaseConfig(**kwargs, base_dir=str(base_dir), source=source)
+
+
+def load_case(path: str | os.PathLike[str]) -> CaseConfig:
+    """Read and validate a TOML case file.
+
+    Raises
+    ------
+    CaseError
+        Missing file, TOML syntax error (with line), unknown field or bad value.
+    """
+    p = Path(path)
+    try:
+        text = p.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise CaseError(str(p), "", None, "no such case file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CaseError(str(p), "", None, f"cannot read case file ({exc})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise CaseError(str(p), "", None, f"TOML syntax error: {exc}") from None
+    return parse_case(data, source=str(p), base_dir=p.parent)
+
+
+def schema_rows() -> list[tuple[str, str, str, str]]:
+    """(field path, unit, default, description) of every case-file field, for the docs."""
+    rows = []
+    for section, cls in (*SECTIONS.items(), ("bearings.<name>", BearingConfig)):
+        for f in fields(cls):
+            if f.default is not MISSING:
+                default = repr(f.default) if f.default is not None else "-"
+            elif f.default_factory is not MISSING:
+                default = repr(f.default_factory())
+            else:
+                default = "required"
+            rows.append((f"{section}.{f.name}", f.metadata["unit"], default, f.metadata["doc"]))
+    return rows
+
+
+# --------------------------------------------------------------------------- engine objects
+
+def _engine() -> Any:
+    import screwdyn
+
+    return screwdyn
+
+
+def _require(module: Any, name: str, what: str) -> Any:
+    obj = getattr(module, name, None)
+    if obj is None:
+        raise NotImplementedError(f"{what} needs screwdyn.{name}, which this build of the "
+                                  "engine does not provide yet")
+    return obj
+
+
+def build_bearing(cfg: BearingConfig) -> Any:
+    """The engine bearing (RollerBearing or BallBearing) of one ``[bearings.<name>]`` table."""
+    sd = _engine()
+    params = cfg.parameters()
+    cls = sd.RollerBearing if cfg.kind == "roller" else sd.BallBearing
+    return cls(**params)
+
+
+def build_system(cfg: CaseConfig) -> Any:
+    """The :class:`screwdyn.RotorSystem` of a case."""
+    sd = _engine()
+    rotor_cls = _require(sd, "Rotor", "building the rotor")
+    system_cls = _require(sd, "RotorSystem", "building the rotor system")
+    rotor = rotor_cls(mass=cfg.rotor.mass, inertia=cfg.rotor.inertia,
+                      polar_inertia=cfg.rotor.polar_inertia)
+    supports = []
+    for name, b in cfg.bearings.items():
+        try:
+            supports.append((build_bearing(b), b.position))
+        except (ValueError, TypeError) as exc:
+            raise CaseError(cfg.source, f"bearings.{name}", None, str(exc)) from None
+    return system_cls(rotor, speed=cfg.operation.speed_rad_s, supports=supports,
+                      load_position=cfg.operation.load_position)
+
+
+def _read_profile(path: Path, field_path: str, source: str) -> tuple[np.ndarray, np.ndarray]:
+    """Two columns theta (rad), radius (m); '#' comments; commas or whitespace."""
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as exc:
+        raise CaseError(source, field_path, str(path), f"cannot read profile ({exc})") from None
+    theta, radius = [], []
+    for lineno, line in enumerate(lines, 1):
+        text = line.split("#", 1)[0].replace(",", " ").strip()
+        if not text:
+            continue
+        cols = text.split()
+        try:
+            t, r = (float(c) for c in cols)
+        except ValueError:
+            raise CaseError(source, field_path, f"{path}:{lineno}",
+                            f"expected two numbers (theta rad, radius m), got {line!r}"
+                            ) from None
+        if not (math.isfinite(t) and math.isfinite(r)) or r <= 0:
+            raise CaseError(source, field_path, f"{path}:{lineno}",
+                            f"expected finite theta and positive radius, got {line!r}")
+        theta.append(t)
+        radius.append(r)
+    if len(theta) < 3:
+        raise CaseError(source, field_path, str(path), "a profile needs at least 3 points")
+    return np.array(theta), np.array(radius)
+
+
+def build_compressor(cfg: CaseConfig) -> Any:
+    """The :class:`screwdyn.Compressor` of a case (geometry, ports, pressures)."""
+    sd = _engine()
+    g = cfg.geometry
+    overrides = {"length": g.length, "wrap_angle": g.wrap_angle,
+                 "suction_close": cfg.ports.suction_close,
+                 "discharge_open": cfg.ports.discharge_open,
+                 "p_suction": cfg.pressures.suction, "p_discharge": cfg.pressures.discharge,
+                 "polytropic_index": cfg.pressures.polytropic_index}
+    given = {k: v for k, v in overrides.items() if v is not None}
+    if g.source == "paper1997":
+        preset = getattr(sd.cases, "paper1997_compressor", None)
+        if preset is None:
+            raise NotImplementedError("the paper compressor needs "
+                                      "screwdyn.cases.paper1997_compressor (not in this build)")
+        comp = preset()
+        if g.center_distance is not None:
+            given["center_distance"] = g.center_distance
+        return comp.replace(**given) if given else comp
+    if g.source == "generated":
+        gen = _require(sd, "generate_rotors", "geometry.source = 'generated'")
+        try:
+            male, female = gen(male_lobes=g.male_lobes, female_lobes=g.female_lobes,
+                               center_distance=g.center_distance, **g.generator)
+        except (TypeError, ValueError) as exc:
+            raise CaseError(cfg.source, "geometry.generator", g.generator, str(exc)) from None
+    else:
+        profile = _require(sd, "Profile", "geometry.source = 'tabulated'")
+        base = Path(cfg.base_dir)
+        pair = []
+        for which, lobes in (("male", g.male_lobes), ("female", g.female_lobes)):
+            fp = Path(getattr(g, f"{which}_profile"))
+            fp = fp if fp.is_absolute() else base / fp
+            th, r = _read_profile(fp, f"geometry.{which}_profile", cfg.source)
+            try:
+                pair.append(profile.from_polar(th, r, lobes=lobes))
+            except (TypeError, ValueError) as exc:
+                raise CaseError(cfg.source, f"geometry.{which}_profile", str(fp),
+                                str(exc)) from None
+        male, female = pair
+    comp_cls = _require(sd, "Compressor", "building the compressor")
+    missing = [k for k in overrides if k not in given]
+    if missing:
+        raise CaseError(cfg.source, "geometry", g.source,
+                        "a non-paper compressor needs " + ", ".join(missing))
+    try:
+        return comp_cls(male=male, female=female, center_distance=g.center_distance, **given)
+    except (TypeError, ValueError) as exc:
+        raise CaseError(cfg.source, "geometry", g.source, str(exc)) from None
+
+
+def build_load(cfg: CaseConfig, compressor: Any = None) -> Any:
+    """The external load of a case (a ``ConstantLoad``, ``PulseLoad`` or ``PeriodicLoad``)."""
+    sd = _engine()
+    e = cfg.excitation
+    if e.type == "none":
+        return _require(sd, "ConstantLoad", "excitation.type = 'none'")(np.zeros(5))
+    if e.type == "constant":
+        return _require(sd, "ConstantLoad", "excitation.type = 'constant'")(
+            np.array(e.force, dtype=float))
+    if e.type == "impulse" and e.force is None and e.duration is None:
+        preset = getattr(sd.cases, "paper1997_impulse", None)
+        if preset is None:
+            raise NotImplementedError("the paper impulse needs screwdyn.cases.paper1997_impulse")
+        return preset()
+    if e.type in ("impulse", "pulse"):
+        pulse = _require(sd, "PulseLoad", f"excitation.type = {e.type!r}")
+        force = e.force if e.force is not None else [-612.24, 101.03, 255.80, 6.77, 41.67]
+        duration = e.duration
+        if duration is None:
+            raise CaseError(cfg.source, "excitation.duration", None,
+                            "required when excitation.force is given")
+        return pulse(np.array(force, dtype=float), duration)
+    comp = compressor if compressor is not None else build_compressor(cfg)
+    periodic = _require(sd, "PeriodicLoad", "excitation.type = 'compression'")
+    ld = comp.compression_loads(n_angles=e.n_angles)
+    table = np.ascontiguousarray(np.asarray(getattr(ld, e.rotor))[:, :5], dtype=float)
+    return periodic(np.asarray(ld.angle, dtype=float), table, cfg.operation.speed_rad_s)
+
+
+def simulate_kwargs(cfg: CaseConfig) -> dict[str, Any]:
+    """Keywords of :meth:`screwdyn.RotorSystem.simulate` from ``[integrator]``."""
+    i = cfg.integrator
+    return {"t_end": i.t_end, "dt": i.dt, "method": i.method, "rtol": i.rtol, "atol": i.atol,
+            "tol": i.tol}
+
+
+def run_case(cfg: CaseConfig | str | os.PathLike[str],
+             progress: Callable[[float], None] | None = None) -> Any:
+    """Build the engine objects of a case and simulate it; returns the :class:`screwdyn.Run`."""
+    if not isinstance(cfg, CaseConfig):
+        cfg = load_case(cfg)
+    system = build_system(cfg)
+    load = build_load(cfg)
+    kwargs = simulate_kwargs(cfg)
+    if progress is not None:
+        kwargs["progress"] = progress
+    return system.simulate(load, **kwargs)

@@ -1,0 +1,141 @@
+"""Case files: schema, defaults, one-line errors naming file/field/value, docs coverage."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from screwdyn import casefile
+from screwdyn.casefile import CaseError, load_case, parse_case
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+
+
+def write(tmp_path: Path, text: str, name: str = "case.toml") -> Path:
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_paper_example_equals_defaults() -> None:
+    # Oracle: the shipped paper file spells out the defaults, which are the paper's Tables 1-3.
+    cfg = load_case(EXAMPLES / "paper1997.toml")
+    default = parse_case({})
+    assert cfg.rotor == default.rotor
+    assert cfg.bearings == default.bearings
+    assert cfg.integrator == default.integrator
+    assert cfg.rotor.mass == 2.138 and cfg.rotor.inertia == 4.41e-4
+    assert list(cfg.bearings) == ["suction", "discharge", "thrust"]
+    assert [b.position for b in cfg.bearings.values()] == [79.5e-3, -72e-3, -87e-3]
+    assert cfg.operation.speed_rad_s == pytest.approx(2 * math.pi * 60, rel=1e-15)
+
+
+def test_all_examples_parse() -> None:
+    # Oracle: every shipped example is a valid case.
+    files = sorted(EXAMPLES.glob("*.toml"))
+    assert len(files) >= 3
+    for f in files:
+        load_case(f)
+
+
+def test_explicit_bearing_equals_preset() -> None:
+    # Oracle: quick.toml writes NU205 out by hand; its parameters equal the preset's.
+    cfg = load_case(EXAMPLES / "quick.toml")
+    assert cfg.bearings["discharge"].parameters() == cfg.bearings["suction"].parameters()
+    assert cfg.bearings["thrust"].parameters()["contact_angle"] == pytest.approx(
+        math.radians(35), rel=1e-15)
+
+
+def test_to_dict_round_trip() -> None:
+    # Oracle: parse(to_dict(cfg)) == cfg.
+    cfg = load_case(EXAMPLES / "quick.toml")
+    again = parse_case(cfg.to_dict(), source=cfg.source, base_dir=cfg.base_dir)
+    assert again == cfg
+
+
+@pytest.mark.parametrize(("text", "path", "value"), [
+    ("[bearings.suction]\npreset='nu205'\nposition=0.08\nn_rollers=-3\n",
+     "bearings.suction.n_rollers", "-3"),
+    ("[bearings.suction]\npreset='nu205'\nposition=0.08\nn_balls=3\n",
+     "bearings.suction.n_balls", "3"),
+    ("[bearings.suction]\npreset='nu206'\nposition=0.08\n", "bearings.suction.preset",
+     "'nu206'"),
+    ("[bearings.suction]\npreset='nu205'\n", "bearings.suction.position", "None"),
+    ("[bearings.x]\ntype='roller'\nposition=0.0\nn_rollers=12\n",
+     "bearings.x.pitch_diameter", "None"),
+    ("[rotor]\nmass=-2.0\n", "rotor.mass", "-2.0"),
+    ("[rotor]\nmass='heavy'\n", "rotor.mass", "'heavy'"),
+    ("[rotor]\nmas=2.0\n", "rotor.mas", "2.0"),
+    ("[rotr]\nmass=2.0\n", "rotr", ""),
+    ("[rotor]\nmass=nan\n", "rotor.mass", "nan"),
+    ("[operation]\nspeed=10.0\nspeed_rpm=3600\n", "operation.speed_rpm", "3600"),
+    ("[integrator]\nmethod='rk4'\n", "integrator.method", "'rk4'"),
+    ("[integrator]\nt_end=1e-3\ndt=1e-2\n", "integrator.dt", "0.01"),
+    ("[excitation]\ntype='pulse'\nforce=[1,2,3]\nduration=1e-4\n", "excitation.force",
+     "[1, 2, 3]"),
+    ("[excitation]\ntype='constant'\n", "excitation.force", "None"),
+    ("[excitation]\nforce=[1,2,'a',4,5]\nduration=1e-3\n", "excitation.force[2]", "'a'"),
+    ("[geometry]\nsource='generated'\nmale_lobes=4\n", "geometry.female_lobes", "None"),
+    ("[outputs]\nplots=['orbit','pie']\n", "outputs.plots", "pie"),
+    ("[ports]\nsuction_close=8.0\ndischarge_open=7.0\n", "ports.discharge_open", "7.0"),
+])
+def test_bad_values_name_file_field_and_value(tmp_path: Path, text: str, path: str,
+                                              value: str) -> None:
+    # Oracle: the documented message shape "<file>: <field path> = <value>: <reason>".
+    f = write(tmp_path, text)
+    with pytest.raises(CaseError) as info:
+        load_case(f)
+    msg = str(info.value)
+    assert "\n" not in msg
+    assert msg.startswith(f"{f}: {path}")
+    assert value in msg
+    assert info.value.path == path
+
+
+def test_toml_syntax_error_and_missing_file(tmp_path: Path) -> None:
+    # Oracle: syntax errors carry the line number from the TOML parser; missing files say so.
+    f = write(tmp_path, "[rotor]\nmass = = 2\n")
+    with pytest.raises(CaseError, match=r"case\.toml: TOML syntax error.*line 2"):
+        load_case(f)
+    with pytest.raises(CaseError, match="no such case file"):
+        load_case(tmp_path / "nope.toml")
+
+
+def test_with_value_revalidates() -> None:
+    # Oracle: set values are visible; bad ones are rejected naming the path.
+    cfg = parse_case({})
+    c2 = cfg.with_values({"bearings.suction.n_rollers": 14.0, "rotor.mass": 3.0})
+    assert c2.bearings["suction"].parameters()["n_rollers"] == 14
+    assert c2.rotor.mass == 3.0 and cfg.rotor.mass == 2.138
+    with pytest.raises(CaseError, match=r"bearings\.suction\.n_rollers = 12\.5"):
+        cfg.with_value("bearings.suction.n_rollers", 12.5)
+    with pytest.raises(CaseError, match=r"bearings\.nope\.n_rollers"):
+        cfg.with_value("bearings.nope.n_rollers", 12)
+    with pytest.raises(CaseError, match=r"rotor\.weight"):
+        cfg.with_value("rotor.weight", 1.0)
+    assert casefile.numeric_field(cfg, "rotor.mass") == "float"
+    with pytest.raises(CaseError, match="not a numeric field"):
+        casefile.numeric_field(cfg, "integrator.method")
+
+
+def test_profile_reader(tmp_path: Path) -> None:
+    # Oracle: values read back equal those written; a bad line is named with file and line.
+    good = write(tmp_path, "# theta radius\n0.0, 0.03\n0.5 0.031\n1.0 0.029\n", "m.txt")
+    th, r = casefile._read_profile(good, "geometry.male_profile", "c.toml")
+    assert th.tolist() == [0.0, 0.5, 1.0] and r.tolist() == [0.03, 0.031, 0.029]
+    bad = write(tmp_path, "0 0.03\n0.5 x\n1 0.03\n", "bad.txt")
+    with pytest.raises(CaseError, match=r"geometry\.male_profile = '.*bad\.txt:2'"):
+        casefile._read_profile(bad, "geometry.male_profile", "c.toml")
+
+
+def test_docs_cover_every_field() -> None:
+    # Oracle: docs/casefile.md mentions every field path of the schema with its unit.
+    text = (ROOT / "docs" / "casefile.md").read_text()
+    for path, unit, _default, _doc in casefile.schema_rows():
+        rows = [ln for ln in text.splitlines() if ln.startswith(f"| `{path}` |")]
+        assert len(rows) == 1, path
+        if unit:
+            assert f"| {unit} |" in rows[0], (path, unit)

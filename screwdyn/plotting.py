@@ -1,0 +1,305 @@
+"""Plots of runs and compressor data (matplotlib, imported lazily, no pyplot state).
+
+Every function returns a :class:`matplotlib.figure.Figure` and, when ``path`` is given, also
+saves it there (format from the suffix, e.g. ``.png``).  Figures are made with
+``matplotlib.figure.Figure`` directly, so no GUI backend is involved (the Agg canvas draws
+them) and nothing is left open in pyplot.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "plot_bearing_loads",
+    "plot_campbell",
+    "plot_loads_vs_angle",
+    "plot_orbit",
+    "plot_parameter_study",
+    "plot_pv",
+    "plot_response",
+    "plot_spectrum",
+    "spectrum",
+]
+
+DOFS = ("x", "y", "z", "theta", "phi")
+_DOF_UNIT = {"x": ("um", 1e6), "y": ("um", 1e6), "z": ("um", 1e6), "theta": ("mrad", 1e3),
+             "phi": ("mrad", 1e3)}
+LOADS = ("fx", "fy", "fz", "mx", "my")
+
+
+def _figure(nrows: int = 1, ncols: int = 1, height: float = 3.0, width: float = 7.0) -> Any:
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width, height * nrows), layout="constrained")
+    axes = fig.subplots(nrows, ncols, squeeze=False)
+    return fig, axes
+
+
+def _finish(fig: Any, path: str | os.PathLike[str] | None, dpi: int = 120) -> Any:
+    if path is not None:
+        if not isinstance(path, (str, os.PathLike)):
+            raise TypeError(f"path: expected a str or path-like, got {type(path).__name__}")
+        from .results import atomic_path
+
+        suffix = os.path.splitext(os.fspath(path))[1].lstrip(".") or "png"
+        with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+            fig.savefig(fh, format=suffix, dpi=dpi)
+    return fig
+
+
+def _dof_index(dof: str) -> int:
+    if dof not in DOFS:
+        raise ValueError(f"dof: expected one of {', '.join(DOFS)}, got {dof!r}")
+    return DOFS.index(dof)
+
+
+def _support_index(run: Any, support: int | str) -> int:
+    names = list(getattr(run, "support_names", []))
+    if isinstance(support, str):
+        if support not in names:
+            raise ValueError(f"support: expected one of {names}, got {support!r}")
+        return names.index(support)
+    n = np.asarray(run.bearing_loads).shape[1]
+    if not isinstance(support, (int, np.integer)) or not -n <= int(support) < n:
+        raise ValueError(f"support: expected a name or an index in [0, {n}), got {support!r}")
+    return int(support) % n
+
+
+def spectrum(t: Any, x: Any) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided amplitude spectrum of a uniformly sampled signal (Hz, signal units).
+
+    Uses the engine's :func:`screwdyn.spectrum` when present, otherwise a plain real FFT of
+    the signal with its mean removed.
+    """
+    t = np.asarray(t, dtype=np.float64)
+    x = np.asarray(x, dtype=np.float64)
+    if t.ndim != 1 or x.shape != t.shape or t.size < 4:
+        raise ValueError(f"t, x: expected equal 1-D arrays of at least 4 samples, got shapes "
+                         f"{t.shape} and {x.shape}")
+    try:
+        import screwdyn
+
+        engine = getattr(screwdyn, "spectrum", None)
+    except ImportError:  # pragma: no cover
+        engine = None
+    if engine is not None and engine is not spectrum:
+        f, a = engine(t, x)
+        return np.asarray(f, dtype=np.float64), np.asarray(a, dtype=np.float64)
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    amp = np.abs(np.fft.rfft(x - x.mean())) * 2.0 / x.size
+    return np.fft.rfftfreq(x.size, dt), amp
+
+
+def plot_response(run: Any, dofs: Sequence[str] = ("x", "z", "phi"), *,
+                  path: str | os.PathLike[str] | None = None, title: str | None = None) -> Any:
+    """Displacement of the centre of gravity against time, one panel per dof (Fig. 10)."""
+    idx = [_dof_index(d) for d in dofs]
+    t = np.asarray(run.time) * 1e3
+    disp = np.asarray(run.displacement)
+    fig, axes = _figure(len(idx), height=2.2)
+    for ax, d, k in zip(axes[:, 0], dofs, idx):
+        unit, scale = _DOF_UNIT[d]
+        ax.plot(t, disp[:, k] * scale, lw=0.7)
+        ax.set_ylabel(f"{d} ({unit})")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("time (ms)")
+    if title:
+        fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def plot_orbit(run: Any, station: float = 0.0, *, path: str | os.PathLike[str] | None = None,
+               title: str | None = None) -> Any:
+    """Locus in the x-y plane at axial ``station`` (m from the centre of gravity, Fig. 11).
+
+    Uses the rigid-rotor kinematics ``x_k = x + z_k phi``, ``y_k = y - z_k theta``.
+    """
+    z = float(station)
+    if not np.isfinite(z):
+        raise ValueError(f"station: expected a finite axial position in m, got {station!r}")
+    d = np.asarray(run.displacement)
+    xs = (d[:, 0] + z * d[:, 4]) * 1e6
+    ys = (d[:, 1] - z * d[:, 3]) * 1e6
+    fig, axes = _figure(1, height=5.0, width=5.5)
+    ax = axes[0, 0]
+    ax.plot(xs, ys, lw=0.6)
+    ax.set_xlabel("x (um)")
+    ax.set_ylabel("y (um)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.set_title(title or f"orbit at z = {z * 1e3:g} mm")
+    return _finish(fig, path)
+
+
+def plot_spectrum(run_or_time: Any, signal: Any = None, *, dofs: Sequence[str] = ("x", "z",
+                  "phi"), fmax: float | None = None, marks: Mapping[str, float] | None = None,
+                  path: str | os.PathLike[str] | None = None, label: str = "",
+                  title: str | None = None) -> Any:
+    """Amplitude spectra (Fig. 12, 16).
+
+    ``plot_spectrum(run, dofs=...)`` draws one panel per displacement dof;
+    ``plot_spectrum(t, x)`` draws the spectrum of one signal.  ``marks`` draws labelled
+    vertical lines at given frequencies (Hz), e.g. the paper's reported values.
+    """
+    if signal is None:
+        t = np.asarray(run_or_time.time)
+        disp = np.asarray(run_or_time.displacement)
+        series = [(f"{d} ({_DOF_UNIT[d][0]})", disp[:, _dof_index(d)] * _DOF_UNIT[d][1])
+                  for d in dofs]
+    else:
+        t = np.asarray(run_or_time)
+        series = [(label or "amplitude", np.asarray(signal))]
+    fig, axes = _figure(len(series), height=2.2)
+    for ax, (name, x) in zip(axes[:, 0], series):
+        f, a = spectrum(t, x)
+        keep = f <= fmax if fmax is not None else slice(None)
+        ax.plot(f[keep], a[keep], lw=0.7)
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+        for mlabel, mf in (marks or {}).items():
+            ax.axvline(mf, color="C3", ls="--", lw=0.7)
+            ax.text(mf, ax.get_ylim()[1] * 0.9, f" {mlabel}", color="C3", fontsize=8)
+    axes[-1, 0].set_xlabel("frequency (Hz)")
+    if title:
+        fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def plot_bearing_loads(run: Any, support: int | str = 0, components: Sequence[str] = ("fx",
+                       "fy"), *, ideal: tuple[Any, Any] | None = None,
+                       x: Any = None, xlabel: str = "time (ms)",
+                       path: str | os.PathLike[str] | None = None,
+                       title: str | None = None) -> Any:
+    """Loads of one support on the rotor against time (Fig. 15), optionally with the ideal
+    simple-support forces ``ideal = (time_s, loads)`` (loads (n, len(components))) overlaid.
+
+    The force the rotor puts on the bearing is the opposite of what is drawn.
+    """
+    s = _support_index(run, support)
+    ks = []
+    for c in components:
+        if c not in LOADS:
+            raise ValueError(f"components: expected entries of {LOADS}, got {c!r}")
+        ks.append(LOADS.index(c))
+    loads = np.asarray(run.bearing_loads)[:, s, :]
+    xs = np.asarray(run.time) * 1e3 if x is None else np.asarray(x)
+    fig, axes = _figure(len(ks), height=2.4)
+    name = run.support_names[s] if getattr(run, "support_names", None) else str(s)
+    for j, (ax, c, k) in enumerate(zip(axes[:, 0], components, ks)):
+        ax.plot(xs, loads[:, k], lw=0.6, label="coupled (rotor-bearing)")
+        if ideal is not None:
+            ti, li = np.asarray(ideal[0]), np.asarray(ideal[1])
+            ax.plot(ti * 1e3 if x is None else ti, li[:, j], lw=1.4, color="C3",
+                    label="ideal simple supports")
+            ax.legend(fontsize=8, loc="upper right")
+        ax.set_ylabel(f"{name} {c} ({'N' if c.startswith('f') else 'N m'})")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel(xlabel)
+    if title:
+        fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def plot_pv(volume: Any, pressure: Any, *, path: str | os.PathLike[str] | None = None,
+            title: str | None = None) -> Any:
+    """p-V diagram of one chamber (m^3, Pa drawn as cm^3 and kPa)."""
+    v = np.asarray(volume, dtype=float)
+    p = np.asarray(pressure, dtype=float)
+    if v.shape != p.shape or v.ndim != 1:
+        raise ValueError(f"volume, pressure: expected equal 1-D arrays, got {v.shape} and "
+                         f"{p.shape}")
+    fig, axes = _figure(1, height=4.0, width=5.5)
+    ax = axes[0, 0]
+    ax.plot(v * 1e6, p * 1e-3)
+    ax.set_xlabel("chamber volume (cm^3)")
+    ax.set_ylabel("pressure (kPa)")
+    ax.grid(alpha=0.3)
+    ax.set_title(title or "p-V diagram")
+    return _finish(fig, path)
+
+
+def plot_loads_vs_angle(angle: Any, male: Any, female: Any = None, *,
+                        path: str | os.PathLike[str] | None = None,
+                        title: str | None = None) -> Any:
+    """Compression loads against male rotor angle (Fig. 4): (a) forces, (b) moments Mx, My
+    of the male rotor, (c) torques Mz of both rotors.  ``male``/``female`` are (n, 6)."""
+    a = np.degrees(np.asarray(angle, dtype=float))
+    m = np.asarray(male, dtype=float)
+    if m.ndim != 2 or m.shape != (a.size, 6):
+        raise ValueError(f"male: expected shape ({a.size}, 6), got {m.shape}")
+    fig, axes = _figure(3, height=2.4)
+    for k, (lbl, mk) in enumerate(zip(("Fx", "Fy", "Fz"), ("+", "o", "x"))):
+        axes[0, 0].plot(a, m[:, k], marker=mk, ms=3, lw=0.8, markevery=max(1, a.size // 30),
+                        label=lbl)
+    axes[0, 0].set_ylabel("force (N)")
+    for k, (lbl, mk) in zip((3, 4), (("Mx", "+"), ("My", "o"))):
+        axes[1, 0].plot(a, m[:, k], marker=mk, ms=3, lw=0.8, markevery=max(1, a.size // 30),
+                        label=lbl)
+    axes[1, 0].set_ylabel("moment (N m)")
+    axes[2, 0].plot(a, m[:, 5], marker="+", ms=3, lw=0.8, markevery=max(1, a.size // 30),
+                    label="Mz male")
+    if female is not None:
+        fm = np.asarray(female, dtype=float)
+        if fm.shape != m.shape:
+            raise ValueError(f"female: expected shape {m.shape}, got {fm.shape}")
+        axes[2, 0].plot(a, fm[:, 5], marker="o", ms=3, lw=0.8,
+                        markevery=max(1, a.size // 30), label="Mz female")
+    axes[2, 0].set_ylabel("torque (N m)")
+    axes[2, 0].set_xlabel("male rotor angle (deg)")
+    for ax in axes[:, 0]:
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    if title:
+        fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def plot_campbell(speeds: Any, frequencies: Any, *, path: str | os.PathLike[str] | None = None,
+                  orders: Sequence[float] = (1.0,), title: str | None = None) -> Any:
+    """Campbell diagram: natural frequencies (Hz, (n_speeds, n_modes)) against speed (rad/s),
+    with the lines of the given orders of the running speed."""
+    w = np.asarray(speeds, dtype=float)
+    f = np.asarray(frequencies, dtype=float)
+    if f.ndim == 1:
+        f = f[:, None]
+    if w.ndim != 1 or f.shape[0] != w.size:
+        raise ValueError(f"frequencies: expected ({w.size}, n_modes), got {f.shape}")
+    rpm = w * 60.0 / (2.0 * np.pi)
+    fig, axes = _figure(1, height=4.5)
+    ax = axes[0, 0]
+    for j in range(f.shape[1]):
+        ax.plot(rpm, f[:, j], marker=".", lw=1.0)
+    for order in orders:
+        ax.plot(rpm, order * w / (2.0 * np.pi), "k--", lw=0.8, label=f"{order:g}x speed")
+    ax.set_xlabel("speed (rpm)")
+    ax.set_ylabel("natural frequency (Hz)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title or "Campbell diagram")
+    return _finish(fig, path)
+
+
+def plot_parameter_study(values: Any, frequencies: Mapping[str, Any], *, xlabel: str,
+                         path: str | os.PathLike[str] | None = None,
+                         title: str | None = None) -> Any:
+    """Dominant frequencies (Hz) against a varied parameter (Figs 13-14)."""
+    x = np.asarray(values, dtype=float)
+    fig, axes = _figure(1, height=3.5, width=5.5)
+    ax = axes[0, 0]
+    for (name, ys), mk in zip(frequencies.items(), ("^", "x", "o", "s")):
+        y = np.asarray(ys, dtype=float)
+        if y.shape != x.shape:
+            raise ValueError(f"frequencies[{name!r}]: expected shape {x.shape}, got {y.shape}")
+        ax.plot(x, y, marker=mk, label=name)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("frequency (Hz)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title)
+    return _finish(fig, path)

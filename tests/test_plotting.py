@@ -1,0 +1,86 @@
+"""Plots: each returns a Figure with the data drawn, saves a PNG, rejects bad arguments."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from screwdyn import plotting
+from test_results import fake_run
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def _line_data(fig, panel: int = 0, line: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    ln = fig.axes[panel].get_lines()[line]
+    return np.asarray(ln.get_xdata()), np.asarray(ln.get_ydata())
+
+
+def test_response_and_orbit_draw_the_data(tmp_path: Path) -> None:
+    # Oracle: drawn coordinates equal the run's arrays (scaled to um / ms), orbit kinematics
+    # x_k = x + z phi, y_k = y - z theta.
+    run = fake_run()
+    fig = plotting.plot_response(run, path=tmp_path / "r.png")
+    x, y = _line_data(fig, 2)
+    np.testing.assert_allclose(x, run.time * 1e3, rtol=0, atol=0)
+    np.testing.assert_allclose(y, run.displacement[:, 4] * 1e3, rtol=1e-15)
+    assert (tmp_path / "r.png").read_bytes().startswith(PNG)
+    fig = plotting.plot_orbit(run, station=0.05, path=tmp_path / "o.png")
+    x, y = _line_data(fig)
+    d = run.displacement
+    np.testing.assert_allclose(x, (d[:, 0] + 0.05 * d[:, 4]) * 1e6, rtol=1e-14)
+    np.testing.assert_allclose(y, (d[:, 1] - 0.05 * d[:, 3]) * 1e6, rtol=1e-14)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["o.png", "r.png"]
+
+
+def test_spectrum_peak_at_known_frequency() -> None:
+    # Oracle: a 2280 Hz sine sampled at 1 MHz for 50 ms peaks at 2280 Hz, amplitude 1.
+    t = np.arange(50000) * 1e-6
+    f, a = plotting.spectrum(t, np.sin(2 * np.pi * 2280.0 * t))
+    assert f[np.argmax(a)] == pytest.approx(2280.0, abs=20.0)  # 20 Hz bin
+    assert np.max(a) == pytest.approx(1.0, rel=0.05)
+    fig = plotting.plot_spectrum(t, np.sin(2 * np.pi * 2280.0 * t), fmax=5000,
+                                 marks={"f_b": 2280.0})
+    x, _ = _line_data(fig)
+    assert x.max() <= 5000
+
+
+def test_other_plots(tmp_path: Path) -> None:
+    # Oracle: drawn data equal the inputs; files are PNGs.
+    run = fake_run()
+    ideal = (run.time, run.bearing_loads[:, 0, :2] * 0.5)
+    fig = plotting.plot_bearing_loads(run, "suction", ideal=ideal, path=tmp_path / "b.png")
+    _, y = _line_data(fig, 1, 0)
+    np.testing.assert_array_equal(y, run.bearing_loads[:, 0, 1])
+    _, yi = _line_data(fig, 1, 1)
+    np.testing.assert_array_equal(yi, ideal[1][:, 1])
+    ang = np.linspace(0, 2 * np.pi / 6, 31)
+    loads = np.column_stack([np.sin(k * ang) for k in range(1, 7)])
+    plotting.plot_loads_vs_angle(ang, loads, loads * 0.1, path=tmp_path / "l.png")
+    plotting.plot_pv(np.linspace(1e-4, 2e-5, 20), np.linspace(3e5, 1e6, 20),
+                     path=tmp_path / "pv.png")
+    w = np.linspace(100, 1000, 5)
+    fig = plotting.plot_campbell(w, np.column_stack([w * 0 + 420, w * 0 + 2280]),
+                                 path=tmp_path / "c.png")
+    assert len(fig.axes[0].get_lines()) == 3
+    plotting.plot_parameter_study([10, 12, 14], {"f_b": [2000, 2280, 2500]},
+                                  xlabel="rollers", path=tmp_path / "p.png")
+    for p in tmp_path.iterdir():
+        assert p.read_bytes().startswith(PNG), p
+
+
+def test_bad_arguments() -> None:
+    # Oracle: errors name the argument and the value.
+    run = fake_run()
+    with pytest.raises(ValueError, match="dof.*'psi'"):
+        plotting.plot_response(run, dofs=("psi",))
+    with pytest.raises(ValueError, match="support.*'middle'"):
+        plotting.plot_bearing_loads(run, "middle")
+    with pytest.raises(ValueError, match="support.*7"):
+        plotting.plot_bearing_loads(run, 7)
+    with pytest.raises(ValueError, match="station"):
+        plotting.plot_orbit(run, station=float("nan"))
+    with pytest.raises(TypeError, match="path"):
+        plotting.plot_orbit(run, path=3)

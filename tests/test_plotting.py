@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from test_results import fake_run
 
 from screwdyn import plotting
-from test_results import fake_run
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

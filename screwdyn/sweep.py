@@ -1,0 +1,466 @@
+"""Parameter sweeps over any numeric case field, locally or on Dask distributed.
+
+A sweep is the Cartesian product of values of one or more dotted case fields
+(``rotor.mass``, ``bearings.suction.n_rollers``, ...).  Every case runs through one code
+path: ``executor.submit(fn, *args)`` and a done-callback, which both
+:class:`concurrent.futures.ProcessPoolExecutor` (the local default) and
+:class:`distributed.Client` (``scheduler=ADDRESS``) provide.
+
+Durability: each finished case is written at once, atomically, to
+``OUT/cases/<key>.h5`` where ``<key>`` is a hash of the full case with its values; a failed
+case to ``OUT/cases/<key>.failed.json`` with its parameters and error.  Running the same
+sweep again loads the saved cases instead of recomputing them (failed ones are retried).
+The sweep file ``OUT/sweep.h5`` (plus ``OUT/sweep.csv``) indexes every case by its
+parameters and holds the headline metrics, also as arrays over the parameter grid.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import multiprocessing
+import os
+import queue
+import traceback
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import results
+from .casefile import CaseConfig, CaseError, numeric_field, parse_case
+
+__all__ = [
+    "CaseOutcome",
+    "SweepResult",
+    "case_key",
+    "default_metrics",
+    "dominant_frequencies",
+    "load_sweep",
+    "make_executor",
+    "parse_vary",
+    "run_sweep",
+]
+
+SWEEP_FORMAT = "screwdyn-sweep"
+
+
+# --------------------------------------------------------------------------- parameters
+
+def parse_vary(text: str) -> tuple[str, list[float]]:
+    """Parse ``PARAM=V1,V2,...`` or ``PARAM=START:STOP:NUM`` (NUM points, inclusive).
+
+    Raises
+    ------
+    ValueError
+        Naming the option text and what is wrong.
+    """
+    if not isinstance(text, str) or "=" not in text:
+        raise ValueError(f"--vary {text!r}: expected PARAM=V1,V2,... or PARAM=START:STOP:NUM")
+    name, _, spec = text.partition("=")
+    name = name.strip()
+    spec = spec.strip()
+    if not name or not spec:
+        raise ValueError(f"--vary {text!r}: expected PARAM=V1,V2,... or PARAM=START:STOP:NUM")
+    try:
+        if ":" in spec:
+            parts = spec.split(":")
+            if len(parts) != 3:
+                raise ValueError("range needs START:STOP:NUM")
+            start, stop = float(parts[0]), float(parts[1])
+            num = int(parts[2])
+            if num < 1:
+                raise ValueError("NUM must be >= 1")
+            values = [float(v) for v in np.linspace(start, stop, num)]
+        else:
+            values = [float(v) for v in spec.split(",") if v.strip()]
+    except ValueError as exc:
+        raise ValueError(f"--vary {text!r}: {exc}") from None
+    if not values or not all(math.isfinite(v) for v in values):
+        raise ValueError(f"--vary {text!r}: expected finite numbers")
+    return name, values
+
+
+def _normalise_vary(cfg: CaseConfig, vary: Mapping[str, Sequence[float]]) -> dict[str, list]:
+    if not isinstance(vary, Mapping) or not vary:
+        raise ValueError(f"vary: expected a non-empty mapping of field path to values, "
+                         f"got {vary!r}")
+    out: dict[str, list] = {}
+    for path, values in vary.items():
+        kind = numeric_field(cfg, path)
+        vals = list(values)
+        if not vals:
+            raise ValueError(f"vary[{path!r}]: expected at least one value")
+        if kind == "int":
+            ints = []
+            for v in vals:
+                if not float(v).is_integer():
+                    raise CaseError(cfg.source, path, v, "expected an integer (an integer "
+                                    "field is varied)")
+                ints.append(int(v))
+            vals = ints
+        else:
+            vals = [float(v) for v in vals]
+        # validate each value now, before any work is sent out
+        for v in vals:
+            cfg.with_value(path, v)
+        out[path] = vals
+    return out
+
+
+def case_key(case_dict: Mapping[str, Any]) -> str:
+    """Stable 16-hex-digit key of a full case (its values included)."""
+    text = json.dumps(case_dict, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+# --------------------------------------------------------------------------- metrics
+
+def dominant_frequencies(t: Any, x: Any, n: int = 3) -> np.ndarray:
+    """The ``n`` frequencies (Hz) of the highest spectral peaks of a signal, highest first.
+
+    Uses the engine's :func:`screwdyn.dominant_frequencies` when present, otherwise the local
+    maxima of :func:`screwdyn.plotting.spectrum` (the zero-frequency bin excluded).
+    """
+    import screwdyn
+
+    engine = getattr(screwdyn, "dominant_frequencies", None)
+    if engine is not None and engine is not dominant_frequencies:
+        return np.asarray(engine(t, x, n=n), dtype=np.float64)
+    from .plotting import spectrum
+
+    f, a = spectrum(t, x)
+    if a.size < 3:
+        return np.full(n, np.nan)
+    peaks = np.flatnonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:])) + 1
+    order = peaks[np.argsort(a[peaks])[::-1]][:n]
+    out = np.full(n, np.nan)
+    out[: order.size] = f[order]
+    return out
+
+
+def default_metrics(run: Any) -> dict[str, float]:
+    """Headline numbers of a run: dominant frequencies of x, z, phi (Hz) and peak bearing
+    forces (N) of every support.
+
+    Keys: ``f_x``, ``f_z``, ``f_phi_1``, ``f_phi_2`` and ``peak_<support>_fx|fy|fz``.
+    """
+    t = np.asarray(run.time)
+    d = np.asarray(run.displacement)
+    out: dict[str, float] = {}
+    if t.size >= 8:
+        out["f_x"] = float(dominant_frequencies(t, d[:, 0], n=1)[0])
+        out["f_z"] = float(dominant_frequencies(t, d[:, 2], n=1)[0])
+        fphi = dominant_frequencies(t, d[:, 4], n=2)
+        out["f_phi_1"], out["f_phi_2"] = float(fphi[0]), float(fphi[1])
+    loads = np.asarray(run.bearing_loads)
+    for s, name in enumerate(run.support_names):
+        for k, c in enumerate(("fx", "fy", "fz")):
+            out[f"peak_{name}_{c}"] = float(np.max(np.abs(loads[:, s, k]))) if loads.size \
+                else float("nan")
+    return out
+
+
+# --------------------------------------------------------------------------- one case
+
+def _run_one(case_dict: dict[str, Any], source: str, base_dir: str,
+             runner: Callable[[CaseConfig], Any] | None,
+             metrics: Callable[[Any], Mapping[str, float]] | None) -> dict[str, Any]:
+    """Run one case in a worker; never raises for a failing case (the error is returned)."""
+    try:
+        cfg = parse_case(case_dict, source=source, base_dir=base_dir)
+        if runner is None:
+            from .casefile import run_case
+
+            run = run_case(cfg)
+        else:
+            run = runner(cfg)
+        saved = results._extract(run)
+        m = dict((metrics or default_metrics)(saved))
+        return {"status": "ok", "run": saved, "metrics": m, "error": ""}
+    except Exception as exc:  # noqa: BLE001 - a failed case is data, not a crash
+        tb = traceback.extract_tb(exc.__traceback__)
+        where = f" (at {tb[-1].filename}:{tb[-1].lineno})" if tb else ""
+        return {"status": "failed", "run": None, "metrics": {},
+                "error": f"{type(exc).__name__}: {exc}{where}"}
+
+
+@dataclass
+class CaseOutcome:
+    """One case of a sweep: its parameters, status, metrics and files."""
+
+    params: dict[str, float]
+    key: str
+    status: str = "pending"            # "ok", "failed", "cached"
+    error: str = ""
+    metrics: dict[str, float] = field(default_factory=dict)
+    file: str = ""
+
+    @property
+    def ok(self) -> bool:
+        return self.status in ("ok", "cached")
+
+
+@dataclass
+class SweepResult:
+    """All cases of a sweep, indexed by the varied parameters.
+
+    Attributes
+    ----------
+    parameters : dict
+        Field path -> list of values (the grid axes, in order).
+    cases : list of CaseOutcome
+        In grid order (the last parameter varies fastest).
+    path : pathlib.Path or None
+        The sweep file.
+    """
+
+    parameters: dict[str, list]
+    cases: list[CaseOutcome]
+    path: Path | None = None
+
+    @property
+    def metric_names(self) -> list[str]:
+        names: list[str] = []
+        for c in self.cases:
+            for k in c.metrics:
+                if k not in names:
+                    names.append(k)
+        return names
+
+    @property
+    def failed(self) -> list[CaseOutcome]:
+        return [c for c in self.cases if not c.ok]
+
+    def column(self, name: str) -> np.ndarray:
+        """A parameter or metric over all cases (NaN where a case failed)."""
+        if name in self.parameters:
+            return np.array([c.params[name] for c in self.cases], dtype=np.float64)
+        return np.array([c.metrics.get(name, np.nan) for c in self.cases], dtype=np.float64)
+
+    def grid(self, metric: str) -> np.ndarray:
+        """A metric as an array shaped by the parameter grid."""
+        shape = tuple(len(v) for v in self.parameters.values())
+        return self.column(metric).reshape(shape)
+
+    def table(self) -> list[dict[str, Any]]:
+        """Rows: parameters, status, metrics, error, file."""
+        names = self.metric_names
+        rows = []
+        for c in self.cases:
+            row: dict[str, Any] = dict(c.params)
+            row["status"] = c.status
+            row.update({m: c.metrics.get(m, float("nan")) for m in names})
+            row["error"] = c.error
+            row["file"] = c.file
+            rows.append(row)
+        return rows
+
+
+# --------------------------------------------------------------------------- executors
+
+def make_executor(scheduler: str | None = None, workers: int | None = None) -> Executor | Any:
+    """A local process pool (default) or a :class:`distributed.Client` on ``scheduler``."""
+    if workers is not None and (not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers: expected a positive integer, got {workers!r}")
+    if scheduler:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise ImportError("--scheduler needs Dask distributed: "
+                              "pip install 'screwdyn[dask]'") from None
+        try:
+            return Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError) as exc:
+            raise ValueError(f"scheduler: cannot connect to {scheduler!r} ({exc})") from None
+    return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
+                               mp_context=multiprocessing.get_context("spawn"))
+
+
+def _load_cached(path: Path, metrics: Callable[[Any], Mapping[str, float]] | None
+                 ) -> dict[str, float] | None:
+    try:
+        saved = results.load_run(path)
+    except (ValueError, OSError):
+        return None
+    return dict((metrics or default_metrics)(saved))
+
+
+def run_sweep(case: CaseConfig, vary: Mapping[str, Sequence[float]],
+              out_dir: str | os.PathLike[str], *, executor: Any = None,
+              scheduler: str | None = None, workers: int | None = None,
+              runner: Callable[[CaseConfig], Any] | None = None,
+              metrics: Callable[[Any], Mapping[str, float]] | None = None,
+              progress: Callable[[float], None] | None = None) -> SweepResult:
+    """Run every combination of ``vary`` and write the sweep file.
+
+    Parameters
+    ----------
+    case : CaseConfig
+        The base case.
+    vary : mapping
+        Dotted numeric field path -> values.
+    out_dir : path-like
+        Output directory (``sweep.h5``, ``sweep.csv``, ``cases/``).
+    executor : concurrent.futures.Executor or distributed.Client, optional
+        Where to run; by default one is made by :func:`make_executor` from ``scheduler`` and
+        ``workers`` and shut down at the end.
+    runner : callable, optional
+        ``runner(cfg) -> run``; default :func:`screwdyn.casefile.run_case`.  Must be
+        picklable for process and Dask executors.
+    metrics : callable, optional
+        ``metrics(run) -> {name: float}``; default :func:`default_metrics`.
+    progress : callable, optional
+        Called with the fraction of cases done.
+
+    Returns
+    -------
+    SweepResult
+        Failed cases are in it with their error; they do not stop the others.
+    """
+    if not isinstance(case, CaseConfig):
+        raise TypeError(f"case: expected a CaseConfig, got {type(case).__name__}")
+    params = _normalise_vary(case, vary)
+    out = Path(out_dir)
+    cases_dir = out / "cases"
+    cases_dir.mkdir(parents=True, exist_ok=True)
+    names = list(params)
+    outcomes: list[CaseOutcome] = []
+    todo: list[tuple[CaseOutcome, dict[str, Any]]] = []
+    for combo in itertools.product(*(params[n] for n in names)):
+        values = dict(zip(names, combo))
+        cfg = case.with_values(values)
+        cdict = cfg.to_dict()
+        key = case_key(cdict)
+        oc = CaseOutcome(params=values, key=key)
+        h5 = cases_dir / f"{key}.h5"
+        cached = _load_cached(h5, metrics) if h5.exists() else None
+        if cached is not None:
+            oc.status, oc.metrics, oc.file = "cached", cached, str(h5.relative_to(out))
+        else:
+            todo.append((oc, cdict))
+        outcomes.append(oc)
+
+    done = len(outcomes) - len(todo)
+    total = len(outcomes)
+    if progress is not None:
+        progress(done / total)
+    if todo:
+        own = executor is None
+        ex = make_executor(scheduler, workers) if own else executor
+        try:
+            finished: queue.Queue = queue.Queue()
+            for i, (_oc, cdict) in enumerate(todo):
+                fut = ex.submit(_run_one, cdict, case.source, case.base_dir, runner, metrics)
+                fut.add_done_callback(lambda f, i=i: finished.put((i, f)))
+            for _ in range(len(todo)):
+                i, fut = finished.get()
+                oc = todo[i][0]
+                try:
+                    res = fut.result()
+                except BaseException as exc:  # lost worker, cancelled, ...  # noqa: BLE001
+                    res = {"status": "failed", "run": None, "metrics": {},
+                           "error": f"{type(exc).__name__}: {exc}"}
+                _record(oc, res, out, cases_dir, todo[i][1])
+                done += 1
+                if progress is not None:
+                    progress(done / total)
+        finally:
+            if own:
+                close = getattr(ex, "close", None)  # distributed.Client
+                if callable(close) and not isinstance(ex, ProcessPoolExecutor):
+                    close()
+                else:
+                    ex.shutdown(wait=True)
+    result = SweepResult(parameters=params, cases=outcomes, path=out / "sweep.h5")
+    _write_sweep(result, case)
+    results.write_csv(out / "sweep.csv", result.table())
+    return result
+
+
+def _record(oc: CaseOutcome, res: Mapping[str, Any], out: Path, cases_dir: Path,
+            cdict: dict[str, Any]) -> None:
+    failed = cases_dir / f"{oc.key}.failed.json"
+    if res["status"] == "ok":
+        path = cases_dir / f"{oc.key}.h5"
+        results.save_run(res["run"], path, case=cdict)
+        oc.status, oc.metrics, oc.file = "ok", dict(res["metrics"]), str(path.relative_to(out))
+        if failed.exists():
+            failed.unlink()
+    else:
+        oc.status, oc.error = "failed", str(res["error"])
+        with results.atomic_path(failed) as tmp:
+            tmp.write_text(json.dumps({"params": oc.params, "error": oc.error,
+                                       "case": cdict}, indent=1, default=str))
+        oc.file = str(failed.relative_to(out))
+
+
+def _write_sweep(result: SweepResult, case: CaseConfig) -> None:
+    import h5py
+
+    assert result.path is not None
+    str_dtype = h5py.string_dtype()
+    with results.atomic_path(result.path) as tmp, h5py.File(tmp, "w") as h5:
+        h5.attrs["format"] = SWEEP_FORMAT
+        h5.attrs["format_version"] = 1
+        h5.attrs["complete"] = False
+        h5.attrs["parameters"] = json.dumps(list(result.parameters))
+        h5.attrs["case"] = json.dumps(case.to_dict(), default=str)
+        axes = h5.create_group("parameters")
+        for name, vals in result.parameters.items():
+            ds = axes.create_dataset(name, data=np.asarray(vals, dtype=np.float64))
+            ds.attrs["dims"] = [name]
+        table = h5.create_group("table")
+        for name in result.parameters:
+            table.create_dataset(name, data=result.column(name))
+        names = result.metric_names
+        for m in names:
+            table.create_dataset(m, data=result.column(m))
+        for key, vals in (("status", [c.status for c in result.cases]),
+                          ("error", [c.error for c in result.cases]),
+                          ("file", [c.file for c in result.cases]),
+                          ("key", [c.key for c in result.cases])):
+            table.create_dataset(key, data=np.array(vals, dtype=object), dtype=str_dtype)
+        grid = h5.create_group("grid")
+        for m in names:
+            ds = grid.create_dataset(m, data=result.grid(m))
+            ds.attrs["dims"] = list(result.parameters)
+        h5.attrs["metrics"] = json.dumps(names)
+        h5.attrs["complete"] = True
+
+
+def load_sweep(path: str | os.PathLike[str]) -> SweepResult:
+    """Read a sweep file written by :func:`run_sweep`."""
+    import h5py
+
+    p = Path(path)
+    try:
+        h5 = h5py.File(p, "r")
+    except (OSError, FileNotFoundError) as exc:
+        raise ValueError(f"{p}: not a readable sweep file ({exc})") from None
+    with h5:
+        if h5.attrs.get("format") != SWEEP_FORMAT or not bool(h5.attrs.get("complete", False)):
+            raise ValueError(f"{p}: not a complete screwdyn sweep file")
+        names = json.loads(h5.attrs["parameters"])
+        metric_names = json.loads(h5.attrs["metrics"])
+        params = {n: h5["parameters"][n][()].tolist() for n in names}
+        tab = h5["table"]
+
+        def strs(key: str) -> list[str]:
+            return [v.decode() if isinstance(v, bytes) else str(v) for v in tab[key][()]]
+
+        status, error, files, keys = strs("status"), strs("error"), strs("file"), strs("key")
+        cols = {n: tab[n][()] for n in (*names, *metric_names)}
+    cases = []
+    for i in range(len(status)):
+        cases.append(CaseOutcome(
+            params={n: float(cols[n][i]) for n in names}, key=keys[i], status=status[i],
+            error=error[i], file=files[i],
+            metrics={m: float(cols[m][i]) for m in metric_names
+                     if status[i] in ("ok", "cached")}))
+    return SweepResult(parameters=params, cases=cases, path=p)

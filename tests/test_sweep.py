@@ -1,0 +1,126 @@
+"""Sweeps: Cartesian grid, failures kept, resume without recomputation, local and Dask."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from test_results import FakeRun
+
+from screwdyn import sweep
+from screwdyn.casefile import CaseConfig, CaseError, parse_case
+
+STIFFNESS = 4.0e8  # N/m of the synthetic oscillator
+
+
+def oscillator_runner(cfg: CaseConfig) -> FakeRun:
+    """Synthetic engine: x(t) = sin(2 pi f t), f = sqrt(k/m)/(2 pi); fails for mass > 5 kg.
+
+    Each call appends the mass to the file named by ``case.description`` (to count calls
+    across processes).
+    """
+    with open(cfg.case.description, "a") as fh:
+        fh.write(f"{cfg.rotor.mass!r}\n")
+    if cfg.rotor.mass > 5.0:
+        raise RuntimeError(f"synthetic divergence for mass {cfg.rotor.mass}")
+    f = math.sqrt(STIFFNESS / cfg.rotor.mass) / (2 * math.pi)
+    t = np.arange(20000) * 1e-6
+    disp = np.zeros((t.size, 5))
+    disp[:, 0] = np.sin(2 * np.pi * f * t)
+    disp[:, 2] = np.sin(2 * np.pi * 0.5 * f * t)
+    disp[:, 4] = np.sin(2 * np.pi * 2 * f * t) + 0.5 * np.sin(2 * np.pi * 3 * f * t)
+    loads = np.zeros((t.size, 1, 5))
+    loads[:, 0, 0] = cfg.bearings["only"].position * 1e4
+    return FakeRun(time=t, displacement=disp, velocity=disp * 0, bearing_loads=loads,
+                   support_positions=np.array([cfg.bearings["only"].position]),
+                   support_names=["only"], method="synthetic")
+
+
+def base_case(tmp_path: Path) -> CaseConfig:
+    return parse_case({"case": {"description": str(tmp_path / "calls.txt")},
+                       "bearings": {"only": {"preset": "nu205", "position": 0.01}}})
+
+
+def calls(tmp_path: Path) -> list[float]:
+    p = tmp_path / "calls.txt"
+    return [float(v) for v in p.read_text().split()] if p.exists() else []
+
+
+def test_parse_vary() -> None:
+    # Oracle: explicit lists and inclusive linspace ranges; errors quote the option.
+    assert sweep.parse_vary("rotor.mass=1,2.5,3") == ("rotor.mass", [1.0, 2.5, 3.0])
+    assert sweep.parse_vary("rotor.mass=1:2:3") == ("rotor.mass", [1.0, 1.5, 2.0])
+    for bad in ("rotor.mass", "rotor.mass=", "rotor.mass=a,b", "rotor.mass=1:2",
+                "rotor.mass=nan"):
+        with pytest.raises(ValueError, match="--vary"):
+            sweep.parse_vary(bad)
+
+
+def test_bad_sweep_fields_are_named(tmp_path: Path) -> None:
+    # Oracle: non-numeric, unknown and invalid values are rejected before any case runs.
+    cfg = base_case(tmp_path)
+    with pytest.raises(CaseError, match="integrator.method"):
+        sweep.run_sweep(cfg, {"integrator.method": [1.0]}, tmp_path / "o")
+    with pytest.raises(CaseError, match=r"bearings\.only\.n_rollers = 12\.5"):
+        sweep.run_sweep(cfg, {"bearings.only.n_rollers": [12, 12.5]}, tmp_path / "o")
+    with pytest.raises(CaseError, match=r"rotor\.mass = -1\.0"):
+        sweep.run_sweep(cfg, {"rotor.mass": [1.0, -1.0]}, tmp_path / "o")
+    assert calls(tmp_path) == []
+
+
+def test_local_sweep_grid_failure_and_resume(tmp_path: Path) -> None:
+    # Oracles: grid = Cartesian product (last varies fastest); f_x = sqrt(k/m)/2pi to the
+    # 50 Hz FFT bin; the failing case is recorded with its params and error and the others
+    # are kept; a second run recomputes only the failed case.
+    cfg = base_case(tmp_path)
+    vary = {"rotor.mass": [1.0, 2.0, 6.0], "bearings.only.position": [0.01, 0.02]}
+    out = tmp_path / "out"
+    res = sweep.run_sweep(cfg, vary, out, workers=2, runner=oscillator_runner)
+    assert [c.params for c in res.cases][:3] == [
+        {"rotor.mass": 1.0, "bearings.only.position": 0.01},
+        {"rotor.mass": 1.0, "bearings.only.position": 0.02},
+        {"rotor.mass": 2.0, "bearings.only.position": 0.01}]
+    assert sorted(calls(tmp_path)) == [1.0, 1.0, 2.0, 2.0, 6.0, 6.0]
+    assert [c.status for c in res.cases] == ["ok"] * 4 + ["failed"] * 2
+    assert "synthetic divergence for mass 6.0" in res.cases[4].error
+    fx = res.grid("f_x")
+    assert fx.shape == (3, 2)
+    for i, m in enumerate((1.0, 2.0)):
+        np.testing.assert_allclose(fx[i], math.sqrt(STIFFNESS / m) / (2 * math.pi), atol=50)
+    assert np.isnan(fx[2]).all()
+    np.testing.assert_array_equal(res.grid("peak_only_fx")[0], [100.0, 200.0])
+
+    # the sweep file holds the same table
+    back = sweep.load_sweep(out / "sweep.h5")
+    assert back.parameters == vary
+    np.testing.assert_array_equal(back.grid("f_x"), fx)
+    assert [c.status for c in back.cases] == [c.status for c in res.cases]
+    failed = json.loads((out / back.cases[5].file).read_text())
+    assert failed["params"] == {"rotor.mass": 6.0, "bearings.only.position": 0.02}
+    assert (out / "sweep.csv").read_text().count("\n") == 7
+
+    # resume: the four saved cases are loaded, only the two failed ones run again
+    res2 = sweep.run_sweep(cfg, vary, out, workers=1, runner=oscillator_runner)
+    assert sorted(calls(tmp_path)) == [1.0, 1.0, 2.0, 2.0, 6.0, 6.0, 6.0, 6.0]
+    assert [c.status for c in res2.cases] == ["cached"] * 4 + ["failed"] * 2
+    np.testing.assert_array_equal(res2.grid("f_x"), fx)
+
+
+def test_dask_local_cluster_same_code_path(tmp_path: Path) -> None:
+    # Oracle: a real distributed.LocalCluster gives the same metrics as the analytic value,
+    # through the same run_sweep code (executor = distributed.Client).
+    distributed = pytest.importorskip("distributed")
+    cfg = base_case(tmp_path)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        res = sweep.run_sweep(cfg, {"rotor.mass": [1.0, 4.0, 9.0]}, tmp_path / "d",
+                              executor=client, runner=oscillator_runner)
+    assert [c.status for c in res.cases] == ["ok", "ok", "failed"]
+    np.testing.assert_allclose(res.column("f_x")[:2],
+                               [math.sqrt(STIFFNESS / m) / (2 * math.pi) for m in (1.0, 4.0)],
+                               atol=50)
+    assert sorted(calls(tmp_path)) == [1.0, 4.0, 9.0]

@@ -55,6 +55,7 @@ __all__ = [
     "load_case",
     "parse_case",
     "run_case",
+    "schema_markdown",
     "schema_rows",
 ]
 
@@ -451,6 +452,11 @@ class IntegratorConfig:
                      "float", minimum=0.0, strict=True)
     tol: float = _f(1e-3, "", "epsilon of the eq (49) convergence test", "float", minimum=0.0,
                     strict=True)
+    record_every: int = _f(1, "", "keep every k-th step (average-acceleration methods)", "int",
+                           minimum=1)
+    max_steps: int = _f(0, "", "step budget, 0 = none (exceeding it is a solver error)", "int",
+                        minimum=0)
+    wall_time_limit: float = _f(0.0, "s", "wall-clock budget, 0 = none", "float", minimum=0.0)
 
     def _check(self, path: str, source: str) -> None:
         if self.dt >= self.t_end:
@@ -661,7 +667,7 @@ def build_system(cfg: CaseConfig) -> Any:
         except (ValueError, TypeError) as exc:
             raise CaseError(cfg.source, f"bearings.{name}", None, str(exc)) from None
     return system_cls(rotor, speed=cfg.operation.speed_rad_s, supports=supports,
-                      load_position=cfg.operation.load_position)
+                      load_position=cfg.operation.load_position, names=list(cfg.bearings))
 
 
 def _read_profile(path: Path, field_path: str, source: str) -> tuple[np.ndarray, np.ndarray]:
@@ -776,7 +782,8 @@ def simulate_kwargs(cfg: CaseConfig) -> dict[str, Any]:
     """Keywords of :meth:`screwdyn.RotorSystem.simulate` from ``[integrator]``."""
     i = cfg.integrator
     return {"t_end": i.t_end, "dt": i.dt, "method": i.method, "rtol": i.rtol, "atol": i.atol,
-            "tol": i.tol}
+            "tol": i.tol, "record_every": i.record_every, "max_steps": i.max_steps,
+            "wall_time_limit": i.wall_time_limit}
 
 
 def run_case(cfg: CaseConfig | str | os.PathLike[str],
@@ -790,3 +797,17 @@ def run_case(cfg: CaseConfig | str | os.PathLike[str],
     if progress is not None:
         kwargs["progress"] = progress
     return system.simulate(load, **kwargs)
+
+
+def schema_markdown() -> str:
+    """The field tables of ``docs/casefile.md`` (generated from the schema)."""
+    out: list[str] = []
+    current = None
+    for path, unit, default, doc in schema_rows():
+        section = path.rsplit(".", 1)[0]
+        if section != current:
+            out.append(f"\n### `[{section}]`\n\n| field | unit | default | meaning |\n"
+                       "|---|---|---|---|")
+            current = section
+        out.append(f"| `{path}` | {unit or '-'} | `{default}` | {doc} |")
+    return "\n".join(out) + "\n"

@@ -139,3 +139,30 @@ def test_docs_cover_every_field() -> None:
         assert len(rows) == 1, path
         if unit:
             assert f"| {unit} |" in rows[0], (path, unit)
+
+
+def test_docs_tables_are_current() -> None:
+    # Oracle: the field tables in docs/casefile.md are exactly the generated ones.
+    text = (ROOT / "docs" / "casefile.md").read_text()
+    assert text.endswith(casefile.schema_markdown())
+
+
+def test_builds_engine_system_of_paper_case() -> None:
+    # Oracle: the case defaults build the same system as screwdyn.cases.paper1997_system()
+    # (same mass matrix, support positions and stiffness at a test displacement; positions
+    # to 1 ulp because the preset computes -72 * 1e-3 where the case file says -72e-3).
+    import numpy as np
+
+    import screwdyn
+
+    cfg = load_case(EXAMPLES / "paper1997.toml")
+    ours = casefile.build_system(cfg)
+    ref = screwdyn.cases.paper1997_system()
+    np.testing.assert_array_equal(ours.mass_matrix(), ref.mass_matrix())
+    np.testing.assert_allclose(ours.support_positions, ref.support_positions, rtol=1e-15)
+    q = [2e-6, -1e-6, 3e-6, 1e-5, -2e-5]
+    k_ref = ref.stiffness_matrix(q)
+    # off-diagonal couplings are differences of ~1e8 N/m terms: compare to the matrix scale
+    np.testing.assert_allclose(ours.stiffness_matrix(q), k_ref, rtol=0,
+                               atol=1e-12 * np.abs(k_ref).max())
+    assert ours.speed == ref.speed and ours.names == ("suction", "discharge", "thrust")

@@ -60,6 +60,9 @@ __all__ = [
 ]
 
 
+NOVALUE: Any = object()  # CaseError value when there is no single value to show
+
+
 class CaseError(ValueError):
     """Bad case input; the message names the file, the field path and the value."""
 
@@ -68,10 +71,14 @@ class CaseError(ValueError):
         self.path = path
         self.value = value
         self.reason = reason
-        shown = _short_repr(value)
         where = f"{source}: " if source else ""
-        super().__init__(f"{where}{path} = {shown}: {reason}" if path
-                         else f"{where}{reason}")
+        if not path:
+            text = f"{where}{reason}"
+        elif value is NOVALUE:
+            text = f"{where}{path}: {reason}"
+        else:
+            text = f"{where}{path} = {_short_repr(value)}: {reason}"
+        super().__init__(" ".join(text.split()))
 
 
 def _short_repr(value: Any) -> str:
@@ -531,19 +538,19 @@ def _field_meta(cfg: CaseConfig, path: str) -> Mapping[str, Any]:
     parts = path.split(".")
     if len(parts) == 3 and parts[0] == "bearings":
         if parts[1] not in cfg.bearings:
-            raise CaseError(cfg.source, path, None,
+            raise CaseError(cfg.source, path, NOVALUE,
                             "no such bearing; bearings are " + ", ".join(cfg.bearings))
         cls: type = BearingConfig
         name = parts[2]
     elif len(parts) == 2 and parts[0] in SECTIONS:
         cls, name = SECTIONS[parts[0]], parts[1]
     else:
-        raise CaseError(cfg.source, path, None, "not a field of the case (expected "
+        raise CaseError(cfg.source, path, NOVALUE, "not a field of the case (expected "
                         "section.field or bearings.<name>.field)")
     for f in fields(cls):
         if f.name == name:
             return f.metadata
-    raise CaseError(cfg.source, path, None, "unknown field; expected one of "
+    raise CaseError(cfg.source, path, NOVALUE, "unknown field; expected one of "
                     + ", ".join(f.name for f in fields(cls)))
 
 
@@ -551,7 +558,7 @@ def numeric_field(cfg: CaseConfig, path: str) -> str:
     """Check that ``path`` names a numeric field of ``cfg``; return its kind ('float'/'int')."""
     meta = _field_meta(cfg, path)
     if not meta["numeric"]:
-        raise CaseError(cfg.source, path, None, "not a numeric field")
+        raise CaseError(cfg.source, path, NOVALUE, "not a numeric field")
     return str(meta["kind"])
 
 
@@ -604,7 +611,7 @@ def load_case(path: str | os.PathLike[str]) -> CaseConfig:
     try:
         text = p.read_bytes().decode("utf-8")
     except FileNotFoundError:
-        raise CaseError(str(p), "", None, "no such case file") from None
+        raise CaseError(str(p), "", NOVALUE, "no such case file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise CaseError(str(p), "", None, f"cannot read case file ({exc})") from None
     try:
@@ -665,7 +672,7 @@ def build_system(cfg: CaseConfig) -> Any:
         try:
             supports.append((build_bearing(b), b.position))
         except (ValueError, TypeError) as exc:
-            raise CaseError(cfg.source, f"bearings.{name}", None, str(exc)) from None
+            raise CaseError(cfg.source, f"bearings.{name}", NOVALUE, str(exc)) from None
     return system_cls(rotor, speed=cfg.operation.speed_rad_s, supports=supports,
                       load_position=cfg.operation.load_position, names=list(cfg.bearings))
 

@@ -1,0 +1,456 @@
+"""``screwdyn paper``: the seed paper's complete working case, its figures and a summary.
+
+Sections (each writes its figures; a section whose engine pieces are not in this build is
+reported as skipped with the reason instead of failing the whole report):
+
+* Fig. 4  -- compression loads on the male and female rotors against male angle;
+* Fig. 5  -- suction bearing forces of the male rotor with ideal simple supports;
+* Fig. 10 -- impulse response x, z, phi of the centre of gravity (Table 3 impulse);
+* Fig. 11 -- x-y locus of the centre of gravity;
+* Fig. 12 -- spectra of x, z, phi with f_b, f_z, f_i and the side bands;
+* Fig. 13 -- dominant frequencies against the numbers of rollers and balls;
+* Fig. 14 -- dominant frequencies against rotor mass and moment of inertia;
+* Fig. 15 -- coupled against ideal suction bearing forces under compression loads (male,
+  and the female rotor on the same bearings and rotor data, an assumption: the paper gives
+  no female data);
+* Fig. 16 -- spectra of the suction bearing force x, ideal and coupled;
+* extra: p-V diagram and Campbell diagram.
+
+``summary.md`` has our numbers next to the paper's; ``summary.json`` the same as data.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import plotting
+from .casefile import CaseConfig, build_system, parse_case, simulate_kwargs
+
+__all__ = ["PAPER_VALUES", "PaperReport", "run_paper", "simple_support_reactions"]
+
+#: Numbers the paper reports (section 4 text).
+PAPER_VALUES = {
+    "f_b": (2280.0, "Hz", "dominant frequency of x (roller bearings), Fig. 12a"),
+    "f_z": (420.0, "Hz", "dominant frequency of z (ball bearing), Fig. 12b"),
+    "f_i": (float("nan"), "Hz", "higher dominant frequency of phi (rocking), Fig. 12c; "
+            "value not stated"),
+    "ratio": (2.0, "-", "peak coupled / ideal suction bearing force x, Fig. 15 vs Fig. 5"),
+}
+
+
+@dataclass
+class PaperReport:
+    """What ``run_paper`` produced: numbers, figures, skipped sections."""
+
+    out_dir: Path
+    numbers: dict[str, float] = field(default_factory=dict)
+    figures: dict[str, str] = field(default_factory=dict)
+    skipped: dict[str, str] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    studies: dict[str, dict[str, list[float]]] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"numbers": self.numbers, "figures": self.figures, "skipped": self.skipped,
+                "notes": self.notes, "studies": self.studies}
+
+
+def simple_support_reactions(loads: Any, load_position: float, suction: float,
+                             discharge: float) -> np.ndarray:
+    """Forces of two ideal simple supports on a rigid rotor (the paper's Fig. 5 statics).
+
+    Parameters
+    ----------
+    loads : array_like, (n, 5) or (n, 6)
+        ``[Fx, Fy, Fz, Mx, My(, Mz)]`` (N, N m) acting on the rotor at ``load_position``.
+    load_position, suction, discharge : float
+        Axial positions (m from the CG, suction side +) of the load and the two supports.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 4): ``[R_sx, R_sy, R_dx, R_dy]`` (N), the forces the supports apply to the rotor,
+        so that forces and moments about x and y balance (supports carry no moment; the axial
+        force goes to the thrust bearing).
+    """
+    f = np.asarray(loads, dtype=np.float64)
+    if f.ndim != 2 or f.shape[1] not in (5, 6):
+        raise ValueError(f"loads: expected shape (n, 5) or (n, 6), got {f.shape}")
+    zl, zs, zd = float(load_position), float(suction), float(discharge)
+    if not all(math.isfinite(v) for v in (zl, zs, zd)) or zs == zd:
+        raise ValueError(f"suction, discharge: expected distinct finite positions, got "
+                         f"{suction!r}, {discharge!r}")
+    fx, fy, mx, my = f[:, 0], f[:, 1], f[:, 3], f[:, 4]
+    # sum F = 0 and sum M = 0 with a force at z giving my = z fx, mx = -z fy (API.md)
+    rsx = -(my + (zl - zd) * fx) / (zs - zd)
+    rsy = (mx - (zl - zd) * fy) / (zs - zd)
+    return np.column_stack([rsx, rsy, -fx - rsx, -fy - rsy])
+
+
+def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6) -> dict[str, float]:
+    """f_i and the side bands f_1 = f_i - f_b, f_2 = f_i + f_b found in the phi spectrum."""
+    import screwdyn
+
+    peaks = np.asarray(screwdyn.dominant_frequencies(t, phi, n=n, min_separation=100.0))
+    out: dict[str, float] = {"phi_peaks": peaks.tolist()}  # type: ignore[dict-item]
+    cand = [p for p in peaks if not (math.isfinite(f_b) and abs(p - f_b) < 0.1 * f_b)]
+    if not cand:
+        return out
+    f_i = float(cand[0])
+    out["f_i"] = f_i
+    if math.isfinite(f_b):
+        spec_f, spec_a = screwdyn.spectrum(t, phi, pad=4)
+        for name, target in (("f_1", f_i - f_b), ("f_2", f_i + f_b)):
+            win = (spec_f > target - 0.1 * f_b) & (spec_f < target + 0.1 * f_b)
+            if np.any(win):
+                out[name] = float(spec_f[win][np.argmax(spec_a[win])])
+        near_fb = (spec_f > 0.8 * f_b) & (spec_f < 1.2 * f_b)
+        if np.any(near_fb):
+            out["f_b_in_phi"] = float(spec_f[near_fb][np.argmax(spec_a[near_fb])])
+    return out
+
+
+def _frequencies(run: Any) -> dict[str, float]:
+    import screwdyn
+
+    t, d = run.time, run.displacement
+    f_b = float(screwdyn.dominant_frequencies(t, d[:, 0], n=1, fmin=50.0)[0])
+    f_z = float(screwdyn.dominant_frequencies(t, d[:, 2], n=1, fmin=50.0)[0])
+    out = {"f_b": f_b, "f_z": f_z}
+    out.update(_phi_peaks(t, d[:, 4], f_b))
+    return out
+
+
+class _Section:
+    """Run one report section; engine pieces missing -> skipped with a message."""
+
+    def __init__(self, report: PaperReport, log: Callable[[str], None]) -> None:
+        self.report = report
+        self.log = log
+
+    def __call__(self, name: str, fn: Callable[[], None]) -> None:
+        t0 = time.monotonic()
+        try:
+            fn()
+        except NotImplementedError as exc:
+            self.report.skipped[name] = str(exc)
+            self.log(f"  {name}: skipped ({exc})")
+            return
+        except Exception as exc:  # noqa: BLE001 - one broken section must not lose the rest
+            tb = traceback.extract_tb(exc.__traceback__)[-1]
+            msg = f"{type(exc).__name__}: {exc} (at {Path(tb.filename).name}:{tb.lineno})"
+            self.report.skipped[name] = f"failed: {msg}"
+            self.log(f"  {name}: FAILED ({msg})")
+            return
+        self.log(f"  {name}: done in {time.monotonic() - t0:.1f} s")
+
+
+def _need(obj: Any, name: str, what: str) -> Any:
+    value = getattr(obj, name, None)
+    if value is None:
+        raise NotImplementedError(f"{what} needs {name}, not in this build of screwdyn yet")
+    return value
+
+
+def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool = False,
+              log: Callable[[str], None] | None = None,
+              progress: Callable[[float], None] | None = None,
+              study_points: int | None = None) -> PaperReport:
+    """Run the paper's working case and write figures 4, 5, 10-16 and ``summary.md``.
+
+    Parameters
+    ----------
+    out_dir : path-like
+        Output directory (created).
+    quick : bool
+        Shorter runs and coarser steps (for tests and a first look); numbers are less precise.
+    log : callable, optional
+        Receives one line per section.
+    progress : callable, optional
+        Fraction of sections done.
+    study_points : int, optional
+        Points per parameter study (default 7, quick 3).
+    """
+    import screwdyn
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    rep = PaperReport(out_dir=out)
+    say = log or (lambda s: None)
+    section = _Section(rep, say)
+    base: CaseConfig = parse_case({"case": {"name": "paper1997"}})
+    if quick:
+        base = base.with_values({"integrator.t_end": 0.01, "integrator.dt": 2e-6})
+    npts = study_points or (3 if quick else 7)
+    t_end_comp = 0.01 if quick else 1.0 / 60.0   # one male revolution at 3600 rpm
+    state: dict[str, Any] = {}
+    fig = rep.figures
+
+    def impulse_run(cfg: CaseConfig) -> Any:
+        system = build_system(cfg)
+        return system.simulate(screwdyn.cases.paper1997_impulse(), **simulate_kwargs(cfg))
+
+    def s_impulse() -> None:
+        run = impulse_run(base)
+        state["impulse"] = run
+        run.save(out / "impulse.h5", case=base)
+        plotting.plot_response(run, path=out / "fig10_response.png",
+                               title="Fig. 10: impulse response of the centre of gravity")
+        fig["10"] = "fig10_response.png"
+        plotting.plot_orbit(run, 0.0, path=out / "fig11_orbit.png",
+                            title="Fig. 11: locus of the centre of gravity")
+        fig["11"] = "fig11_orbit.png"
+        nums = _frequencies(run)
+        rep.numbers.update({k: v for k, v in nums.items() if k != "phi_peaks"})
+        rep.notes.append("phi spectral peaks (Hz, strongest first): "
+                         + ", ".join(f"{p:.0f}" for p in nums.get("phi_peaks", [])))  # type: ignore[union-attr]
+        marks = {k: nums[k] for k in ("f_b", "f_z", "f_i", "f_1", "f_2") if k in nums}
+        plotting.plot_spectrum(run, fmax=max(16000.0, 1.3 * marks.get("f_2", 0.0)),
+                               marks=marks, path=out / "fig12_spectra.png",
+                               title="Fig. 12: spectra of x, z and phi")
+        fig["12"] = "fig12_spectra.png"
+        system = build_system(base)
+        static = screwdyn.ConstantLoad(screwdyn.cases.PAPER1997_IMPULSE)
+        nat = system.natural_frequencies(static)
+        rep.notes.append("natural frequencies linearised about the equilibrium under the "
+                         "Table 3 load held static (Hz): " + ", ".join(f"{f:.0f}" for f in nat)
+                         + " (a cross-check: the free response after the pulse is nonlinear)")
+
+    def study(path: str, values: Sequence[float], label: str, key: str, fname: str,
+              title: str, which: Sequence[str]) -> None:
+        rows: dict[str, list[float]] = {k: [] for k in ("value", "f_b", "f_z", "f_i")}
+        for v in values:
+            cfg = base.with_value(path, v)
+            nums = _frequencies(impulse_run(cfg))
+            rows["value"].append(float(v))
+            for k in ("f_b", "f_z", "f_i"):
+                rows[k].append(float(nums.get(k, float("nan"))))
+        rep.studies[key] = rows
+        plotting.plot_parameter_study(rows["value"], {k: rows[k] for k in which},
+                                      xlabel=label, path=out / fname, title=title)
+
+    def s_fig13() -> None:
+        rollers = np.unique(np.round(np.linspace(8, 16, npts))).astype(int).tolist()
+        # 15 balls of 7.94 mm are the most that fit on the 38.98 mm pitch circle
+        balls = np.unique(np.round(np.linspace(9, 15, npts))).astype(int).tolist()
+        rows: dict[str, list[float]] = {k: [] for k in ("value", "f_b", "f_z", "f_i")}
+        for n in rollers:
+            cfg = base.with_values({"bearings.suction.n_rollers": n,
+                                    "bearings.discharge.n_rollers": n})
+            nums = _frequencies(impulse_run(cfg))
+            rows["value"].append(float(n))
+            for k in ("f_b", "f_z", "f_i"):
+                rows[k].append(float(nums.get(k, float("nan"))))
+        rep.studies["n_rollers"] = rows
+        plotting.plot_parameter_study(rows["value"], {"f_b": rows["f_b"], "f_i": rows["f_i"],
+                                                      "f_z": rows["f_z"]},
+                                      xlabel="number of rollers (both NU205)",
+                                      path=out / "fig13a_rollers.png",
+                                      title="Fig. 13a: effect of the number of rollers")
+        study("bearings.thrust.n_balls", balls, "number of balls (QJ205)", "n_balls",
+              "fig13b_balls.png", "Fig. 13b: effect of the number of balls",
+              ("f_b", "f_i", "f_z"))
+        fig["13"] = "fig13a_rollers.png, fig13b_balls.png"
+
+    def s_fig14() -> None:
+        masses = np.linspace(1.0, 4.0, npts).tolist()
+        inertias = np.linspace(2e-4, 8e-4, npts).tolist()
+        study("rotor.mass", masses, "rotor mass (kg)", "mass", "fig14a_mass.png",
+              "Fig. 14a: effect of the rotor mass", ("f_b", "f_i", "f_z"))
+        study("rotor.inertia", inertias, "moment of inertia about x, y (kg m^2)", "inertia",
+              "fig14b_inertia.png", "Fig. 14b: effect of the moment of inertia",
+              ("f_b", "f_i"))
+        fig["14"] = "fig14a_mass.png, fig14b_inertia.png"
+
+    def compressor() -> Any:
+        if "comp" not in state:
+            preset = _need(screwdyn.cases, "paper1997_compressor",
+                           "the compression loads (Figs 4, 5, 15, 16)")
+            state["comp"] = preset()
+        return state["comp"]
+
+    def loads() -> Any:
+        if "loads" not in state:
+            state["loads"] = compressor().compression_loads(n_angles=181)
+        return state["loads"]
+
+    def s_fig4() -> None:
+        ld = loads()
+        plotting.plot_loads_vs_angle(ld.angle, ld.male, ld.female,
+                                     path=out / "fig4_compression_loads.png",
+                                     title="Fig. 4: compression loads")
+        fig["4"] = "fig4_compression_loads.png"
+        male = np.asarray(ld.male)
+        rep.numbers["peak_male_Fx"] = float(np.max(np.abs(male[:, 0])))
+        rep.numbers["peak_male_Fy"] = float(np.max(np.abs(male[:, 1])))
+        rep.numbers["mean_male_Mz"] = float(np.mean(male[:, 5]))
+        rep.numbers["mean_female_Mz"] = float(np.mean(np.asarray(ld.female)[:, 5]))
+        comp = compressor()
+        vc, pc = getattr(comp, "volume_curve", None), getattr(comp, "pressure_curve", None)
+        if vc is not None and pc is not None:
+            (_, vol), (_, pres) = vc(), pc()
+            if np.shape(vol) == np.shape(pres):
+                plotting.plot_pv(vol, pres, path=out / "pv_diagram.png")
+                fig["p-V"] = "pv_diagram.png"
+
+    def ideal(rotor: str) -> np.ndarray:
+        ld = loads()
+        sys_ = build_system(base)
+        zs, zd = sys_.support_positions[0], sys_.support_positions[1]
+        return simple_support_reactions(getattr(ld, rotor), sys_.load_position, zs, zd)
+
+    def s_fig5() -> None:
+        ld = loads()
+        r = ideal("male")
+        from .plotting import _figure, _finish
+
+        f, axes = _figure(1, height=3.2)
+        a = np.degrees(np.asarray(ld.angle))
+        axes[0, 0].plot(a, r[:, 0], "-+", ms=3, label="R_sx")
+        axes[0, 0].plot(a, r[:, 1], "-o", ms=3, label="R_sy")
+        axes[0, 0].set_xlabel("male rotor angle (deg)")
+        axes[0, 0].set_ylabel("force on rotor (N)")
+        axes[0, 0].legend()
+        axes[0, 0].grid(alpha=0.3)
+        f.suptitle("Fig. 5: suction bearing forces, ideal simple supports (male)")
+        _finish(f, out / "fig5_ideal_suction.png")
+        fig["5"] = "fig5_ideal_suction.png"
+        rep.numbers["ideal_peak_suction_x_male"] = float(np.max(np.abs(r[:, 0])))
+
+    def s_fig15(rotor: str) -> Callable[[], None]:
+        def go() -> None:
+            ld = loads()
+            cfg = base.with_values({"integrator.t_end": t_end_comp})
+            system = build_system(cfg)
+            load = screwdyn.PeriodicLoad(ld.angle, getattr(ld, rotor), system.speed)
+            run = system.simulate(load, **simulate_kwargs(cfg))
+            run.save(out / f"compression_{rotor}.h5", case=cfg.with_values(
+                {"excitation.type": "compression", "excitation.rotor": rotor}))
+            r = ideal(rotor)
+            ang = np.asarray(ld.angle)
+            period = float(ang[-1] - ang[0])
+            theta = np.mod(system.speed * run.time, period) + ang[0]
+            ideal_t = np.column_stack([np.interp(theta, ang, r[:, k]) for k in (0, 1)])
+            plotting.plot_bearing_loads(run, 0, ("fx", "fy"), ideal=(run.time, ideal_t),
+                                        path=out / f"fig15_suction_forces_{rotor}.png",
+                                        title=f"Fig. 15: suction bearing forces ({rotor}), "
+                                        "coupled vs ideal")
+            peak_c = float(np.max(np.abs(run.bearing_loads[:, 0, 0])))
+            peak_i = float(np.max(np.abs(r[:, 0])))
+            rep.numbers[f"coupled_peak_suction_x_{rotor}"] = peak_c
+            rep.numbers[f"ideal_peak_suction_x_{rotor}"] = peak_i
+            rep.numbers[f"ratio_{rotor}"] = peak_c / peak_i if peak_i > 0 else float("nan")
+            peak_cy = float(np.max(np.abs(run.bearing_loads[:, 0, 1])))
+            peak_iy = float(np.max(np.abs(r[:, 1])))
+            rep.numbers[f"ratio_y_{rotor}"] = peak_cy / peak_iy if peak_iy > 0 else float("nan")
+            # Fig. 16: spectra of the suction force x, ideal against coupled
+            f16, axes = plotting._figure(2, height=2.4)
+            for ax, (lbl, sig) in zip(axes[:, 0], (("ideal", ideal_t[:, 0]),
+                                                   ("coupled", run.bearing_loads[:, 0, 0]))):
+                fq, am = plotting.spectrum(run.time, sig)
+                keep = fq <= 15000
+                ax.plot(fq[keep], am[keep], lw=0.7)
+                ax.set_ylabel(f"{lbl} R_sx (N)")
+                ax.grid(alpha=0.3)
+            axes[-1, 0].set_xlabel("frequency (Hz)")
+            f16.suptitle(f"Fig. 16: spectrum of the suction bearing force x ({rotor})")
+            plotting._finish(f16, out / f"fig16_spectrum_{rotor}.png")
+            fig[f"15 ({rotor})"] = f"fig15_suction_forces_{rotor}.png"
+            fig[f"16 ({rotor})"] = f"fig16_spectrum_{rotor}.png"
+        return go
+
+    def s_campbell() -> None:
+        system = build_system(base)
+        speeds = np.linspace(0.0, 2.0, 9) * system.speed
+        load = screwdyn.ConstantLoad(screwdyn.cases.PAPER1997_IMPULSE)
+        freqs = system.campbell(speeds, load)
+        plotting.plot_campbell(speeds, freqs, path=out / "campbell.png",
+                               title="Campbell diagram, linearised about the Table 3 load "
+                               "held static")
+        fig["Campbell"] = "campbell.png"
+
+    sections: list[tuple[str, Callable[[], None]]] = [
+        ("impulse response (Figs 10-12)", s_impulse),
+        ("parameter study rollers/balls (Fig. 13)", s_fig13),
+        ("parameter study mass/inertia (Fig. 14)", s_fig14),
+        ("Campbell diagram", s_campbell),
+        ("compression loads (Fig. 4)", s_fig4),
+        ("ideal suction bearing forces (Fig. 5)", s_fig5),
+        ("coupled vs ideal, male (Figs 15-16)", s_fig15("male")),
+        ("coupled vs ideal, female (Figs 15-16)", s_fig15("female")),
+    ]
+    for i, (name, fn) in enumerate(sections):
+        section(name, fn)
+        if progress is not None:
+            progress((i + 1) / len(sections))
+    if "ratio_female" in rep.numbers:
+        rep.notes.append("female rotor: the paper gives no mass or bearing data for it; the "
+                         "male rotor's (Table 2) and bearings are used.")
+    _write_summary(rep, quick)
+    return rep
+
+
+def _fmt(v: Any, digits: int = 4) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return f"{v:.{digits}g}"
+
+
+def _write_summary(rep: PaperReport, quick: bool) -> None:
+    from .results import atomic_path
+
+    n = rep.numbers
+    lines = ["# screwdyn: the seed paper's working case", ""]
+    if quick:
+        lines += ["*Quick mode: short runs, coarse steps; numbers are indicative only.*", ""]
+    lines += ["| quantity | paper | screwdyn | note |", "|---|---|---|---|"]
+    rows = [
+        ("f_b, dominant frequency of x (Hz)", "~2280", n.get("f_b"), "roller bearings"),
+        ("f_z, dominant frequency of z (Hz)", "~420", n.get("f_z"), "ball bearing"),
+        ("f_b seen in phi (Hz)", "= f_b", n.get("f_b_in_phi"), "lower phi peak"),
+        ("f_i, higher phi frequency (Hz)", "not stated", n.get("f_i"), "rocking mode"),
+        ("f_1 side band (Hz)", "f_i - f_b", n.get("f_1"),
+         f"f_i - f_b = {_fmt((n.get('f_i') or math.nan) - (n.get('f_b') or math.nan))}"),
+        ("f_2 side band (Hz)", "f_i + f_b", n.get("f_2"),
+         f"f_i + f_b = {_fmt((n.get('f_i') or math.nan) + (n.get('f_b') or math.nan))}"),
+        ("peak coupled / ideal suction force x, male", "~2", n.get("ratio_male"),
+         "Fig. 15 vs Fig. 5"),
+        ("peak coupled / ideal suction force y, male", "-", n.get("ratio_y_male"), ""),
+        ("peak coupled / ideal suction force x, female", "-", n.get("ratio_female"),
+         "female on the male's rotor data"),
+        ("ideal peak suction force x, male (N)", "Fig. 5", n.get("ideal_peak_suction_x_male"),
+         ""),
+        ("coupled peak suction force x, male (N)", "Fig. 15",
+         n.get("coupled_peak_suction_x_male"), ""),
+    ]
+    for q, paper, ours, note in rows:
+        lines.append(f"| {q} | {paper} | {_fmt(ours)} | {note} |")
+    lines += ["", "## Parameter studies (Figs 13-14)", ""]
+    for key, rows_ in rep.studies.items():
+        lines.append(f"**{key}**: value -> f_b / f_z / f_i (Hz)")
+        lines.append("")
+        for v, fb, fz, fi in zip(rows_["value"], rows_["f_b"], rows_["f_z"], rows_["f_i"]):
+            lines.append(f"- {_fmt(v)}: {_fmt(fb)} / {_fmt(fz)} / {_fmt(fi)}")
+        lines.append("")
+    lines += ["## Figures", ""]
+    for k, v in rep.figures.items():
+        lines.append(f"- Fig. {k}: {v}")
+    if rep.skipped:
+        lines += ["", "## Not produced", ""]
+        for k, v in rep.skipped.items():
+            lines.append(f"- {k}: {v}")
+    if rep.notes:
+        lines += ["", "## Notes", ""] + [f"- {s}" for s in rep.notes]
+    with atomic_path(rep.out_dir / "summary.md") as tmp:
+        tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    with atomic_path(rep.out_dir / "summary.json") as tmp:
+        tmp.write_text(json.dumps(rep.to_dict(), indent=1, default=float), encoding="utf-8")

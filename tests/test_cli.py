@@ -1,0 +1,195 @@
+"""Command line: exit codes, one-line errors, outputs of run/sweep/paper, progress bar."""
+
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+import screwdyn
+from screwdyn import report, results
+from screwdyn.cli import main
+from screwdyn.progress import ProgressBar
+
+ROOT = Path(__file__).resolve().parents[1]
+QUICK = ROOT / "examples" / "quick.toml"
+SHORT = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5"]
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    return subprocess.run([sys.executable, "-m", "screwdyn.cli", *args], capture_output=True,
+                          text=True, env=env, timeout=120)
+
+
+@pytest.mark.parametrize("cmd", [[], ["paper"], ["run"], ["sweep"], ["check"]])
+def test_help_for_every_command(cmd: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    # Oracle: argparse exits 0 on --help and the text documents the options.
+    with pytest.raises(SystemExit) as info:
+        main([*cmd, "--help"])
+    assert info.value.code == 0
+    text = capsys.readouterr().out
+    assert "--quiet" in text
+    if cmd == ["sweep"]:
+        assert "--vary" in text and "--scheduler" in text and "--workers" in text
+
+
+def test_run_writes_results_and_plots(tmp_path: Path, capsys: pytest.CaptureFixture[str]
+                                      ) -> None:
+    # Oracle: exit 0; the results file reloads with the case (including --set overrides)
+    # and the engine's array shapes; the listed plots exist.
+    rc = main(["run", str(QUICK), "--out", str(tmp_path), *SHORT, "--set", "rotor.mass=2.5"])
+    assert rc == 0
+    back = results.load_run(tmp_path / "run.h5")
+    assert back.case["rotor"]["mass"] == 2.5
+    assert back.case["integrator"]["t_end"] == 2e-3
+    assert back.displacement.shape == (back.time.size, 5)
+    assert back.bearing_loads.shape == (back.time.size, 3, 5)
+    assert back.support_names == ["suction", "discharge", "thrust"]
+    assert back.time[-1] == pytest.approx(2e-3, rel=1e-9)
+    for name in ("run.csv", "response.png", "orbit.png", "spectrum.png", "bearing_loads.png"):
+        assert (tmp_path / name).stat().st_size > 0
+    assert "wrote" in capsys.readouterr().out
+
+
+def test_quiet_prints_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Oracle: --quiet leaves stdout and stderr empty on success.
+    assert main(["run", str(QUICK), "--quiet", "--out", str(tmp_path), *SHORT]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err == ""
+
+
+@pytest.mark.parametrize(("text", "field"), [
+    ("[rotor]\nmas = 2.0\n", "rotor.mas"),
+    ("[bearings.suction]\npreset = 'nu205'\nposition = 0.08\nn_rollers = 0\n",
+     "bearings.suction.n_rollers = 0"),
+    ("[bearings.suction]\npreset = 'qj205'\nposition = 0.08\nn_balls = 40\n",
+     "bearings.suction: n_balls = 40"),
+])
+def test_bad_input_one_line_exit_2_no_traceback(tmp_path: Path, text: str, field: str) -> None:
+    # Oracle: exit status 2 and exactly one stderr line naming the file and field.
+    case = tmp_path / "bad.toml"
+    case.write_text(text)
+    proc = run_cli("run", str(case), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert str(case) in lines[0] and field in lines[0]
+
+
+def test_bad_options(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Oracle: bad --set/--vary/--workers give exit 2 with the option quoted.
+    assert main(["run", str(QUICK), "--set", "rotor.mass"]) == 2
+    assert "--set 'rotor.mass'" in capsys.readouterr().err
+    assert main(["sweep", str(QUICK), "--vary", "rotor.mass=a,b"]) == 2
+    assert "--vary 'rotor.mass=a,b'" in capsys.readouterr().err
+    assert main(["sweep", str(QUICK), "--vary", "rotor.mass=1,2", "--workers", "0"]) == 2
+    assert "--workers = 0" in capsys.readouterr().err
+    assert main(["run", str(tmp_path / "missing.toml")]) == 2
+    assert "no such case file" in capsys.readouterr().err
+    assert main([]) == 2
+
+
+def test_sweep_command_and_resume(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Oracles: f_z falls with the rotor mass (the paper's Fig. 14 trend); a second
+    # invocation reuses both saved cases; a failing case gives exit 1 and is named.
+    args = ["sweep", str(QUICK), "--out", str(tmp_path), "--workers", "1",
+            "--vary", "rotor.mass=1.5,3.0", *SHORT]
+    assert main(args) == 0
+    first = capsys.readouterr().out
+    assert "2 ok (0 from earlier runs)" in first
+    from screwdyn.sweep import load_sweep
+
+    res = load_sweep(tmp_path / "sweep.h5")
+    fz = res.column("f_z")
+    assert fz[0] > fz[1]
+    assert (tmp_path / "sweep_frequencies.png").exists()
+    assert main(args) == 0
+    assert "2 ok (2 from earlier runs)" in capsys.readouterr().out
+    assert main([*args, "--vary", "bearings.thrust.n_balls=13,16"]) == 1
+    captured = capsys.readouterr()
+    assert "'bearings.thrust.n_balls': 16" in captured.err and "do not fit" in captured.err
+
+
+def test_progress_bar() -> None:
+    # Oracle: drawn to a stream when enabled, silent when the stream is not a terminal.
+    buf = io.StringIO()
+    with ProgressBar("sim", enabled=True, stream=buf, width=10, min_interval=0.0) as bar:
+        bar(0.5)
+        bar(1.0)
+    text = buf.getvalue()
+    assert "[#####-----]  50.0%" in text and "[##########] 100.0%" in text
+    assert text.endswith("\n")
+    quiet = io.StringIO()
+    bar = ProgressBar("sim", stream=quiet)  # StringIO is not a TTY
+    bar(0.3)
+    bar.close()
+    assert quiet.getvalue() == "" and bar.fraction == 0.3
+
+
+def test_simple_support_reactions_balance() -> None:
+    # Oracles: static balance of forces and moments (API.md sign conventions); a load
+    # midway between the supports splits equally.
+    rng = np.random.default_rng(3)
+    f = rng.normal(size=(20, 6)) * [500, 300, 100, 5, 40, 10]
+    zl, zs, zd = 0.048, 0.0795, -0.072
+    r = report.simple_support_reactions(f, zl, zs, zd)
+    np.testing.assert_allclose(f[:, 0] + r[:, 0] + r[:, 2], 0, atol=1e-9)
+    np.testing.assert_allclose(f[:, 1] + r[:, 1] + r[:, 3], 0, atol=1e-9)
+    my = f[:, 4] + zl * f[:, 0] + zs * r[:, 0] + zd * r[:, 2]
+    mx = f[:, 3] - zl * f[:, 1] - zs * r[:, 1] - zd * r[:, 3]
+    np.testing.assert_allclose(my, 0, atol=1e-9)
+    np.testing.assert_allclose(mx, 0, atol=1e-9)
+    mid = report.simple_support_reactions([[100.0, 0, 0, 0, 0]], 0.0, 0.1, -0.1)
+    np.testing.assert_allclose(mid, [[-50.0, 0, -50.0, 0]])
+
+
+class FakeCompressor:
+    """Stand-in for Compressor with the attributes report.py uses (synthetic loads)."""
+
+    def compression_loads(self, n_angles: int = 181) -> SimpleNamespace:
+        a = np.linspace(0.0, 2 * np.pi / 6, n_angles)
+        s = np.sin(6 * a)[:, None]
+        male = np.array([-600.0, 100.0, 250.0, 6.0, 40.0, 30.0]) * (1.2 + 0.3 * s)
+        return SimpleNamespace(angle=a, male=male, female=male * 0.5)
+
+    def volume_curve(self) -> tuple[np.ndarray, np.ndarray]:
+        a = np.linspace(0, 8, 50)
+        return a, 1e-4 * (1.1 - a / 8)
+
+    def pressure_curve(self) -> tuple[np.ndarray, np.ndarray]:
+        a, v = self.volume_curve()
+        return a, 3e5 * (v[0] / v) ** 1.3
+
+
+def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                            capsys: pytest.CaptureFixture[str]) -> None:
+    # Oracles: the paper's f_b ~ 2280 Hz and f_z ~ 420 Hz within 15 % (quick mode: 10 ms,
+    # 2 us steps, and the pulse shape of Table 3 is an assumption); every figure file the
+    # summary lists exists; with a (synthetic) compressor the Fig 4/5/15/16 sections run.
+    monkeypatch.setattr(screwdyn.cases, "paper1997_compressor", FakeCompressor,
+                        raising=False)
+    rep = report.run_paper(tmp_path, quick=True, study_points=2)
+    assert rep.skipped == {}
+    assert rep.numbers["f_b"] == pytest.approx(2280, rel=0.15)
+    assert rep.numbers["f_z"] == pytest.approx(420, rel=0.15)
+    for names in rep.figures.values():
+        for name in names.split(", "):
+            assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG", name
+    for fig in ("4", "5", "10", "11", "12", "13", "14", "15 (male)", "16 (female)"):
+        assert fig in rep.figures
+    assert np.isfinite(rep.numbers["ratio_male"]) and rep.numbers["ratio_male"] > 0
+    text = (tmp_path / "summary.md").read_text()
+    assert "| f_b, dominant frequency of x (Hz) | ~2280 |" in text
+    # and without a compressor those sections are skipped with a message, not a crash
+    monkeypatch.delattr(screwdyn.cases, "paper1997_compressor")
+    assert main(["paper", "--quick", "--out", str(tmp_path / "p2")]) == 0
+    err = capsys.readouterr().err
+    assert "compression loads (Fig. 4) not produced" in err and "paper1997_compressor" in err

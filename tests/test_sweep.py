@@ -124,3 +124,26 @@ def test_dask_local_cluster_same_code_path(tmp_path: Path) -> None:
                                [math.sqrt(STIFFNESS / m) / (2 * math.pi) for m in (1.0, 4.0)],
                                atol=50)
     assert sorted(calls(tmp_path)) == [1.0, 4.0, 9.0]
+
+
+def test_cli_sweep_on_scheduler_address(tmp_path: Path) -> None:
+    # Oracle: `screwdyn sweep --scheduler ADDRESS` runs the real engine on a real
+    # LocalCluster and gives the same metrics as the local process pool, bit for bit
+    # (same deterministic engine, same inputs).
+    distributed = pytest.importorskip("distributed")
+    from screwdyn.cli import main
+
+    case = Path(__file__).resolve().parents[1] / "examples" / "quick.toml"
+    short = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5", "--quiet"]
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        rc = main(["sweep", str(case), "--vary", "rotor.mass=1.5,2.5", "--out",
+                   str(tmp_path / "dask"), "--scheduler", cluster.scheduler_address, *short])
+    assert rc == 0
+    assert main(["sweep", str(case), "--vary", "rotor.mass=1.5,2.5", "--out",
+                 str(tmp_path / "local"), "--workers", "1", *short]) == 0
+    a = sweep.load_sweep(tmp_path / "dask" / "sweep.h5")
+    b = sweep.load_sweep(tmp_path / "local" / "sweep.h5")
+    for m in ("f_x", "f_z", "peak_suction_fx"):
+        np.testing.assert_array_equal(a.column(m), b.column(m))
+    assert [c.key for c in a.cases] == [c.key for c in b.cases]

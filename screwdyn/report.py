@@ -96,26 +96,39 @@ def simple_support_reactions(loads: Any, load_position: float, suction: float,
     return np.column_stack([rsx, rsy, -fx - rsx, -fy - rsy])
 
 
-def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6) -> dict[str, float]:
-    """f_i and the side bands f_1 = f_i - f_b, f_2 = f_i + f_b found in the phi spectrum."""
+def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6,
+               significance: float = 0.02) -> dict[str, Any]:
+    """f_i, and f_b and the side bands f_1 = f_i - f_b, f_2 = f_i + f_b if the phi spectrum
+    shows them.
+
+    A peak counts only if it is a local maximum within 10 % of f_b of its expected place and
+    at least ``significance`` times the f_i peak; otherwise it is reported as absent (NaN).
+    """
     import screwdyn
 
     peaks = np.asarray(screwdyn.dominant_frequencies(t, phi, n=n, min_separation=100.0))
-    out: dict[str, float] = {"phi_peaks": peaks.tolist()}  # type: ignore[dict-item]
+    out: dict[str, Any] = {"phi_peaks": peaks.tolist()}
     cand = [p for p in peaks if not (math.isfinite(f_b) and abs(p - f_b) < 0.1 * f_b)]
     if not cand:
         return out
     f_i = float(cand[0])
     out["f_i"] = f_i
-    if math.isfinite(f_b):
-        spec_f, spec_a = screwdyn.spectrum(t, phi, pad=4)
-        for name, target in (("f_1", f_i - f_b), ("f_2", f_i + f_b)):
-            win = (spec_f > target - 0.1 * f_b) & (spec_f < target + 0.1 * f_b)
-            if np.any(win):
-                out[name] = float(spec_f[win][np.argmax(spec_a[win])])
-        near_fb = (spec_f > 0.8 * f_b) & (spec_f < 1.2 * f_b)
-        if np.any(near_fb):
-            out["f_b_in_phi"] = float(spec_f[near_fb][np.argmax(spec_a[near_fb])])
+    if len(peaks) > 1:
+        out["phi_sideband_spacing"] = float(abs(peaks[1] - peaks[0]))
+    if not math.isfinite(f_b):
+        return out
+    spec_f, spec_a = screwdyn.spectrum(t, phi, pad=4)
+    a_i = float(np.max(spec_a[np.abs(spec_f - f_i) < 0.02 * f_i]))
+    for name, target in (("f_b_in_phi", f_b), ("f_1", f_i - f_b), ("f_2", f_i + f_b)):
+        win = np.flatnonzero(np.abs(spec_f - target) < 0.1 * f_b)
+        win = win[(win > 0) & (win < spec_a.size - 1)]
+        local = win[(spec_a[win] > spec_a[win - 1]) & (spec_a[win] >= spec_a[win + 1])]
+        if local.size:
+            k = local[np.argmax(spec_a[local])]
+            if spec_a[k] >= significance * a_i:
+                out[name] = float(spec_f[k])
+                continue
+        out[name] = float("nan")
     return out
 
 
@@ -211,9 +224,14 @@ def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool 
         fig["11"] = "fig11_orbit.png"
         nums = _frequencies(run)
         rep.numbers.update({k: v for k, v in nums.items() if k != "phi_peaks"})
+        if not math.isfinite(nums.get("f_1", math.nan)):
+            rep.notes.append("phi spectrum: no side band at f_i - f_b or f_i + f_b above 2 % "
+                             "of the f_i peak; the strongest side bands are "
+                             f"{nums.get('phi_sideband_spacing', math.nan):.0f} Hz from f_i")
         rep.notes.append("phi spectral peaks (Hz, strongest first): "
                          + ", ".join(f"{p:.0f}" for p in nums.get("phi_peaks", [])))  # type: ignore[union-attr]
-        marks = {k: nums[k] for k in ("f_b", "f_z", "f_i", "f_1", "f_2") if k in nums}
+        marks = {k: nums[k] for k in ("f_b", "f_z", "f_i", "f_1", "f_2")
+                 if math.isfinite(nums.get(k, math.nan))}
         plotting.plot_spectrum(run, fmax=max(16000.0, 1.3 * marks.get("f_2", 0.0)),
                                marks=marks, path=out / "fig12_spectra.png",
                                title="Fig. 12: spectra of x, z and phi")
@@ -416,8 +434,11 @@ def _write_summary(rep: PaperReport, quick: bool) -> None:
     rows = [
         ("f_b, dominant frequency of x (Hz)", "~2280", n.get("f_b"), "roller bearings"),
         ("f_z, dominant frequency of z (Hz)", "~420", n.get("f_z"), "ball bearing"),
-        ("f_b seen in phi (Hz)", "= f_b", n.get("f_b_in_phi"), "lower phi peak"),
+        ("f_b seen in phi (Hz)", "= f_b", n.get("f_b_in_phi"),
+         "lower phi peak; '-' = not above 2 % of the f_i peak"),
         ("f_i, higher phi frequency (Hz)", "not stated", n.get("f_i"), "rocking mode"),
+        ("phi side-band spacing (Hz)", "f_b", n.get("phi_sideband_spacing"),
+         "distance of the strongest side band from f_i"),
         ("f_1 side band (Hz)", "f_i - f_b", n.get("f_1"),
          f"f_i - f_b = {_fmt((n.get('f_i') or math.nan) - (n.get('f_b') or math.nan))}"),
         ("f_2 side band (Hz)", "f_i + f_b", n.get("f_2"),

@@ -375,8 +375,8 @@ def run_sweep(case: CaseConfig, vary: Mapping[str, Sequence[float]],
                 close = getattr(ex, "close", None)  # distributed.Client
                 if callable(close) and not isinstance(ex, ProcessPoolExecutor):
                     close()
-                else:
-                    ex.shutdown(wait=True)
+                else:  # on an interrupt: drop queued cases, wait for the running ones
+                    ex.shutdown(wait=True, cancel_futures=True)
     result = SweepResult(parameters=params, cases=outcomes, path=out / "sweep.h5")
     _write_sweep(result, case)
     results.write_csv(out / "sweep.csv", result.table())

@@ -6,6 +6,8 @@ import math
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from screwdyn import casefile
 from screwdyn.casefile import CaseError, load_case, parse_case
@@ -166,3 +168,48 @@ def test_builds_engine_system_of_paper_case() -> None:
     np.testing.assert_allclose(ours.stiffness_matrix(q), k_ref, rtol=0,
                                atol=1e-12 * np.abs(k_ref).max())
     assert ours.speed == ref.speed and ours.names == ("suction", "discharge", "thrust")
+
+
+# ---------------------------------------------------------------- adversarial input
+
+
+_leaf = st.one_of(st.none(), st.booleans(), st.integers(-10**20, 10**20),
+                  st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8),
+                  st.lists(st.floats(allow_nan=True), max_size=6))
+_keys = st.sampled_from(["rotor", "mass", "bearings", "suction", "position", "preset",
+                         "n_rollers", "integrator", "dt", "t_end", "excitation", "force",
+                         "type", "geometry", "source", "outputs", "plots", "x"])
+_tree = st.recursive(_leaf, lambda kids: st.dictionaries(_keys, kids, max_size=4),
+                     max_leaves=12)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.dictionaries(_keys, _tree, max_size=4))
+def test_random_trees_parse_or_raise_case_error(data: dict) -> None:
+    # Oracle: any nested input either parses into a CaseConfig whose numbers are all finite,
+    # or raises CaseError (a ValueError) with a one-line message -- never anything else.
+    try:
+        cfg = parse_case(data, source="fuzz.toml")
+    except CaseError as exc:
+        assert "\n" not in str(exc) and str(exc).startswith("fuzz.toml")
+        return
+    for section in cfg.to_dict().values():
+        for value in section.values():
+            if isinstance(value, float):
+                assert math.isfinite(value)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.binary(max_size=300))
+def test_garbled_files_raise_case_error(tmp_path_factory: pytest.TempPathFactory,
+                                        blob: bytes) -> None:
+    # Oracle: garbage bytes and truncations of the paper example give CaseError or parse.
+    d = tmp_path_factory.mktemp("garbled")
+    good = (EXAMPLES / "paper1997.toml").read_bytes()
+    for content in (blob, good[: len(blob)], good + blob):
+        f = d / "g.toml"
+        f.write_bytes(content)
+        try:
+            load_case(f)
+        except CaseError as exc:
+            assert "\n" not in str(exc)

@@ -147,3 +147,29 @@ def test_cli_sweep_on_scheduler_address(tmp_path: Path) -> None:
     for m in ("f_x", "f_z", "peak_suction_fx"):
         np.testing.assert_array_equal(a.column(m), b.column(m))
     assert [c.key for c in a.cases] == [c.key for c in b.cases]
+
+
+def dying_runner(cfg: CaseConfig) -> FakeRun:
+    """Kills its worker process the first time it sees mass 7 (a lost worker)."""
+    marker = Path(cfg.case.description).with_name("died")
+    if cfg.rotor.mass == 7.0 and not marker.exists():
+        marker.write_text("x")
+        import os
+
+        os._exit(3)
+    return oscillator_runner(cfg.with_value("rotor.mass", min(cfg.rotor.mass, 5.0)))
+
+
+def test_lost_worker_is_recorded_and_sweep_resumes(tmp_path: Path) -> None:
+    # Oracle: a worker process that dies is recorded as a failed case (not a crash); cases
+    # saved before are kept; the rerun computes only what is missing and then succeeds.
+    cfg = base_case(tmp_path)
+    out = tmp_path / "out"
+    vary = {"rotor.mass": [1.0, 7.0]}
+    res = sweep.run_sweep(cfg, vary, out, workers=1, runner=dying_runner)
+    statuses = [c.status for c in res.cases]
+    assert statuses[1] == "failed" and "BrokenProcessPool" in res.cases[1].error
+    saved_before = sum(s == "ok" for s in statuses)
+    res2 = sweep.run_sweep(cfg, vary, out, workers=1, runner=dying_runner)
+    assert [c.status for c in res2.cases] == ["cached" if saved_before else "ok", "ok"]
+    assert len(calls(tmp_path)) == 2 + (1 - saved_before)

@@ -258,6 +258,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SolverError as exc:
         print(f"screwdyn: solver failed: {exc}", file=sys.stderr)
         return EXIT_FAILED
+    except NotImplementedError as exc:  # an engine piece this build does not have yet
+        print(f"screwdyn: not available: {exc}", file=sys.stderr)
+        return EXIT_FAILED
     except KeyboardInterrupt:
         print("screwdyn: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

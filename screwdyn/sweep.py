@@ -248,6 +248,17 @@ class SweepResult:
         shape = tuple(len(v) for v in self.parameters.values())
         return self.column(metric).reshape(shape)
 
+    def to_xarray(self) -> Any:
+        """An ``xarray.Dataset`` of the metrics with one dimension per varied field."""
+        import xarray as xr
+
+        dims = list(self.parameters)
+        coords = {d: (d, np.asarray(v, dtype=np.float64)) for d, v in self.parameters.items()}
+        data = {m: (dims, self.grid(m)) for m in self.metric_names}
+        shape = tuple(len(v) for v in self.parameters.values())
+        data["status"] = (dims, np.array([c.status for c in self.cases]).reshape(shape))
+        return xr.Dataset(data, coords=coords)
+
     def table(self) -> list[dict[str, Any]]:
         """Rows: parameters, status, metrics, error, file."""
         names = self.metric_names

@@ -193,3 +193,23 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     assert main(["paper", "--quick", "--out", str(tmp_path / "p2")]) == 0
     err = capsys.readouterr().err
     assert "compression loads (Fig. 4) not produced" in err and "paper1997_compressor" in err
+
+
+def test_run_other_integrators_and_unavailable_pieces(tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture[str],
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    # Oracles: CVODE BDF gives the same dominant x frequency as the paper's scheme to within
+    # one 250 Hz bin of a 4 ms record; a case needing a missing engine piece exits 1 with one
+    # line (no traceback).
+    from screwdyn.casefile import load_case, run_case
+    from screwdyn.sweep import default_metrics
+
+    cfg = load_case(QUICK).with_values({"integrator.t_end": 4e-3, "integrator.dt": 5e-6})
+    a = default_metrics(run_case(cfg))
+    b = default_metrics(run_case(cfg.with_value("integrator.method", "cvode-bdf")))
+    assert abs(a["f_x"] - b["f_x"]) < 250.0
+    monkeypatch.delattr(screwdyn.cases, "paper1997_compressor", raising=False)
+    rc = main(["run", str(ROOT / "examples" / "compression.toml"), "--out", str(tmp_path)])
+    assert rc == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "not available" in err[0] and "paper1997_compressor" in err[0]

@@ -92,6 +92,11 @@ def test_local_sweep_grid_failure_and_resume(tmp_path: Path) -> None:
         np.testing.assert_allclose(fx[i], math.sqrt(STIFFNESS / m) / (2 * math.pi), atol=50)
     assert np.isnan(fx[2]).all()
     np.testing.assert_array_equal(res.grid("peak_only_fx")[0], [100.0, 200.0])
+    ds = res.to_xarray()
+    assert ds["f_x"].dims == ("rotor.mass", "bearings.only.position")
+    assert float(ds["f_x"].sel({"rotor.mass": 2.0, "bearings.only.position": 0.02})) == fx[1, 1]
+    assert str(ds["status"].sel({"rotor.mass": 6.0, "bearings.only.position": 0.01}).values) \
+        == "failed"
 
     # the sweep file holds the same table
     back = sweep.load_sweep(out / "sweep.h5")

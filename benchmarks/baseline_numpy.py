@@ -54,6 +54,7 @@ __all__ = [
     "bearing_loads_stiffness",
     "PulseLoad",
     "pulse",
+    "pulse_from_engine",
     "roller_from_engine",
     "roller_loads_stiffness",
     "system_from_engine",
@@ -167,6 +168,10 @@ def ball_loads_stiffness(p: BallParams, disp: np.ndarray, cage_angle: float = 0.
     v = np.broadcast_to(A * math.cos(a0) + x * c + y * s - p.clearance, u.shape)  # eq (27)
     aj = np.hypot(u, v)  # eq (25)
     delta = np.maximum(aj - A, 0.0)  # eq (24)
+    if a0 != 0.0:
+        # each set is a raceway arc on one side of the groove: it touches only while the
+        # loaded angle keeps the sign of its nominal angle (+alpha0: u > 0, -alpha0: u < 0)
+        delta = np.where(signs[:, None] * u > 0.0, delta, 0.0)
     q = p.K * delta ** 1.5  # eq (20)
     nu, nv = u / aj, v / aj  # sin and cos of the loaded contact angle, eq (29)
     fu = (q * nu).sum(axis=0)
@@ -218,6 +223,12 @@ class PulseLoad:
 def pulse(f5: Sequence[float], duration: float, start: float = 0.0) -> PulseLoad:
     """A :class:`PulseLoad`."""
     return PulseLoad(f5, duration, start)
+
+
+def pulse_from_engine(load: Any) -> PulseLoad:
+    """A :class:`PulseLoad` with the value, duration and start of an engine ``PulseLoad``."""
+    return PulseLoad(np.asarray(load.value, dtype=float), float(load.duration),
+                     float(load.start))
 
 
 # --------------------------------------------------------------------------- rotor system
@@ -319,10 +330,15 @@ class NumpyRotorSystem:
         vs = np.empty((nsteps + 1, 5))
         qs[0], vs[0] = q, v
         jac_const = self.M + 0.5 * h * self.G
+        # load jumps: a step ending on a jump uses the load's left limit, the next step starts
+        # from the acceleration at the right limit (trapezoid rule exact for piecewise loads)
+        jumps = sorted(b for b in getattr(load, "breaks", ()) if 0.0 < b < t_end + h)
         total = 0
         for n in range(1, nsteps + 1):
             t = n * h
-            fext = self.external_force(load(t))
+            hit = [b for b in jumps if abs(b - t) <= 1e-9 * h]
+            on_jump = bool(hit)
+            fext = self.external_force(load(math.nextafter(hit[0], -math.inf) if hit else t))
             qbase = q + h * v + 0.25 * h * h * a
             vbase = v + 0.5 * h * a
             ai = a.copy()
@@ -350,6 +366,9 @@ class NumpyRotorSystem:
                 qi = qbase + 0.25 * h * h * ai
                 vi = vbase + 0.5 * h * ai
             q, v, a = qi, vi, ai
+            if on_jump:
+                fb, _ = self.bearing_force(t, q)
+                a = self.minv * (fb + self.external_force(load(t)) - self.G @ v)
             qs[n], vs[n] = q, v
         return StepperResult(time=np.arange(nsteps + 1) * h, displacement=qs, velocity=vs,
                              steps=nsteps, iterations=total,

@@ -79,7 +79,7 @@ def random_displacements(n: int) -> tuple[np.ndarray, np.ndarray]:
 def measure(quick: bool) -> tuple[str, list[dict[str, Any]]]:
     """Run all measurements; return the Markdown table and the raw rows."""
     compile_cpp()
-    cpp = run_cpp(300_000 if quick else 2_000_000, 3 if quick else 5)
+    cpp = run_cpp(300_000 if quick else 1_000_000, 3 if quick else 7)
     n = 500 if quick else 3000
     disp, cage = random_displacements(n)
     rows = []

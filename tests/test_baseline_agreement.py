@@ -62,13 +62,26 @@ def test_bearing_loads_and_stiffness_agree(name: str) -> None:
     assert loaded > 100
 
 
+def test_pulse_inside_a_step_agrees() -> None:
+    # a pulse edge that is not on the time grid (no jump treatment: point sampling)
+    system = cases.paper1997_system()
+    load = screwdyn.PulseLoad(cases.PAPER1997_IMPULSE, duration=2.5e-6)
+    run = system.simulate(load, t_end=5e-4, dt=1e-6)
+    base = bn.system_from_engine(system).average_acceleration(
+        bn.pulse_from_engine(load), t_end=5e-4, dt=1e-6)
+    rel = np.abs(run.displacement - base.displacement).max() / np.abs(run.displacement).max()
+    assert rel < 1e-9, rel
+
+
 @pytest.mark.parametrize("method", ["average-acceleration", "average-acceleration-newton"])
 def test_paper_case_simulation_agrees(method: str) -> None:
     system = cases.paper1997_system()
-    run = system.simulate(cases.paper1997_impulse(), t_end=2e-3, dt=1e-6, method=method)
+    load = cases.paper1997_impulse()
+    oracle_load = bn.pulse_from_engine(load)
+    np.testing.assert_array_equal(oracle_load.f, cases.PAPER1997_IMPULSE)
+    run = system.simulate(load, t_end=2e-3, dt=1e-6, method=method)
     base = bn.system_from_engine(system).average_acceleration(
-        bn.pulse(cases.PAPER1997_IMPULSE, 3e-6), t_end=2e-3, dt=1e-6,
-        newton=method.endswith("newton"))
+        oracle_load, t_end=2e-3, dt=1e-6, newton=method.endswith("newton"))
     assert run.displacement.shape == base.displacement.shape
     np.testing.assert_array_equal(run.time, base.time)
     scale = np.abs(run.displacement).max(axis=0)

@@ -6,10 +6,16 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREWDYN_TESTS=ON -DSCREWDYN_PYTHON=OFF >/dev/null
 cmake --build build/ctest -j "$jobs"
 ctest --test-dir build/ctest --output-on-failure
-# pytest runs against the installed package (scripts/install-deps.sh); exit code 5 means
-# "no tests collected", which is a failure for us too.
+# pytest runs against the installed package (scripts/install-deps.sh), not the source tree:
+# -P keeps the work tree off sys.path (a developer build is used only with PYTHONPATH=.).
+# Exit code 5 means "no tests collected", which is a failure for us too.
+if python3 -c 'import sys; sys.exit(sys.version_info < (3, 11))'; then
+  pytest_cmd=(python3 -P -m pytest)
+else
+  pytest_cmd=(pytest)
+fi
 set +e
-python3 -m pytest -q "$@"
+"${pytest_cmd[@]}" -q "$@"
 rc=$?
 set -e
 if [ "$rc" = "5" ]; then echo "pytest collected no tests"; exit 1; fi

@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" != "0" ]; then SUDO="sudo"; fi
-pkgs="libeigen3-dev libsundials-dev doctest-dev cmake ninja-build g++"
+pkgs="libeigen3-dev libsundials-dev doctest-dev cmake ninja-build g++ valgrind"
 missing=""
 for p in $pkgs; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then

@@ -23,7 +23,8 @@ SHORT = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5"]
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    # the child imports the same screwdyn as this process (installed or a developer build)
+    env = dict(os.environ, PYTHONPATH=str(Path(screwdyn.__file__).resolve().parents[1]))
     return subprocess.run([sys.executable, "-m", "screwdyn.cli", *args], capture_output=True,
                           text=True, env=env, timeout=120)
 

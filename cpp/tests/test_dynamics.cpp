@@ -78,3 +78,30 @@ TEST_CASE("bad options throw") {
   CHECK_THROWS_AS(s.simulate(zero, o), InvalidArgument);
   CHECK_THROWS_AS(parse_method("euler"), InvalidArgument);
 }
+
+namespace {
+// A load that fails midway through a run, as a user callback might.
+class FailingLoad final : public Load {
+ public:
+  Vec5 at(double t) const override {
+    if (t > 2e-4) throw std::runtime_error("load table lookup failed");
+    return Vec5::Zero();
+  }
+  Vec5 mean() const override { return Vec5::Zero(); }
+};
+}  // namespace
+
+TEST_CASE("an exception thrown midway through CVODE propagates and leaks nothing") {
+  // Oracle: RAII -- CvodeRun's destructor frees the SUNDIALS objects on the way out; the
+  // sanitizer and valgrind jobs of .ci/run check that no byte leaks here.
+  const RotorSystem s = linear(1e7);
+  FailingLoad load;
+  for (Method m : {Method::CvodeBdf, Method::CvodeAdams, Method::AverageAcceleration}) {
+    SimulationOptions o;
+    o.method = m;
+    o.t_end = 1e-3;
+    o.dt = 1e-6;
+    o.q0[0] = 1e-6;
+    CHECK_THROWS_WITH_AS(s.simulate(load, o), "load table lookup failed", std::runtime_error);
+  }
+}

@@ -12,7 +12,7 @@ reported as skipped with the reason instead of failing the whole report):
 * Fig. 14 -- dominant frequencies against rotor mass and moment of inertia;
 * Fig. 15 -- coupled against ideal suction bearing forces under compression loads (male,
   and the female rotor on the same bearings and rotor data, an assumption: the paper gives
-  no female data);
+  no female data), with :func:`screwdyn.studies.coupled_vs_ideal`;
 * Fig. 16 -- spectra of the suction bearing force x, ideal and coupled;
 * extra: p-V diagram and Campbell diagram.
 
@@ -36,7 +36,7 @@ import numpy as np
 from . import plotting
 from .casefile import CaseConfig, build_system, parse_case, simulate_kwargs
 
-__all__ = ["PAPER_VALUES", "PaperReport", "run_paper", "simple_support_reactions"]
+__all__ = ["PAPER_VALUES", "PaperReport", "run_paper"]
 
 #: Numbers the paper reports (section 4 text).
 PAPER_VALUES = {
@@ -64,40 +64,8 @@ class PaperReport:
                 "notes": self.notes, "studies": self.studies}
 
 
-def simple_support_reactions(loads: Any, load_position: float, suction: float,
-                             discharge: float) -> np.ndarray:
-    """Forces of two ideal simple supports on a rigid rotor (the paper's Fig. 5 statics).
-
-    Parameters
-    ----------
-    loads : array_like, (n, 5) or (n, 6)
-        ``[Fx, Fy, Fz, Mx, My(, Mz)]`` (N, N m) acting on the rotor at ``load_position``.
-    load_position, suction, discharge : float
-        Axial positions (m from the CG, suction side +) of the load and the two supports.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n, 4): ``[R_sx, R_sy, R_dx, R_dy]`` (N), the forces the supports apply to the rotor,
-        so that forces and moments about x and y balance (supports carry no moment; the axial
-        force goes to the thrust bearing).
-    """
-    f = np.asarray(loads, dtype=np.float64)
-    if f.ndim != 2 or f.shape[1] not in (5, 6):
-        raise ValueError(f"loads: expected shape (n, 5) or (n, 6), got {f.shape}")
-    zl, zs, zd = float(load_position), float(suction), float(discharge)
-    if not all(math.isfinite(v) for v in (zl, zs, zd)) or zs == zd:
-        raise ValueError(f"suction, discharge: expected distinct finite positions, got "
-                         f"{suction!r}, {discharge!r}")
-    fx, fy, mx, my = f[:, 0], f[:, 1], f[:, 3], f[:, 4]
-    # sum F = 0 and sum M = 0 with a force at z giving my = z fx, mx = -z fy (API.md)
-    rsx = -(my + (zl - zd) * fx) / (zs - zd)
-    rsy = (mx - (zl - zd) * fy) / (zs - zd)
-    return np.column_stack([rsx, rsy, -fx - rsx, -fy - rsy])
-
-
-def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6,
-               significance: float = 0.02) -> dict[str, Any]:
+def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, f_i: float | None = None,
+               n: int = 6, significance: float = 0.02) -> dict[str, Any]:
     """f_i, and f_b and the side bands f_1 = f_i - f_b, f_2 = f_i + f_b if the phi spectrum
     shows them.
 
@@ -108,10 +76,13 @@ def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6,
 
     peaks = np.asarray(screwdyn.dominant_frequencies(t, phi, n=n, min_separation=100.0))
     out: dict[str, Any] = {"phi_peaks": peaks.tolist()}
-    cand = [p for p in peaks if not (math.isfinite(f_b) and abs(p - f_b) < 0.1 * f_b)]
-    if not cand:
+    if f_i is None:
+        cand = [p for p in peaks if not (math.isfinite(f_b) and abs(p - f_b) < 0.1 * f_b)]
+        if not cand:
+            return out
+        f_i = float(cand[0])
+    if not math.isfinite(f_i):
         return out
-    f_i = float(cand[0])
     out["f_i"] = f_i
     if len(peaks) > 1:
         out["phi_sideband_spacing"] = float(abs(peaks[1] - peaks[0]))
@@ -132,14 +103,15 @@ def _phi_peaks(t: np.ndarray, phi: np.ndarray, f_b: float, n: int = 6,
     return out
 
 
-def _frequencies(run: Any) -> dict[str, float]:
-    import screwdyn
+def _frequencies(run: Any) -> dict[str, Any]:
+    """f_b, f_z, f_i as :func:`screwdyn.studies.impulse_frequencies` reads them, plus the
+    significance-checked f_b and side bands of the phi spectrum (:func:`_phi_peaks`)."""
+    from .studies import impulse_frequencies
 
-    t, d = run.time, run.displacement
-    f_b = float(screwdyn.dominant_frequencies(t, d[:, 0], n=1, fmin=50.0)[0])
-    f_z = float(screwdyn.dominant_frequencies(t, d[:, 2], n=1, fmin=50.0)[0])
-    out = {"f_b": f_b, "f_z": f_z}
-    out.update(_phi_peaks(t, d[:, 4], f_b))
+    base = impulse_frequencies(run)
+    # f_i as in studies: the strongest phi peak above 5 kHz
+    out: dict[str, Any] = _phi_peaks(run.time, run.displacement[:, 4], base.f_b, base.f_i)
+    out.update(base.as_dict())
     return out
 
 
@@ -321,10 +293,11 @@ def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool 
                 fig["p-V"] = "pv_diagram.png"
 
     def ideal(rotor: str) -> np.ndarray:
-        ld = loads()
-        sys_ = build_system(base)
-        zs, zd = sys_.support_positions[0], sys_.support_positions[1]
-        return simple_support_reactions(getattr(ld, rotor), sys_.load_position, zs, zd)
+        """(n_angles, 2): ideal simple-support suction force [x, y] on the rotor."""
+        from .studies import ideal_support_loads
+
+        table = np.asarray(getattr(loads(), rotor), dtype=float)[:, :5]
+        return ideal_support_loads(build_system(base), table)[:, 0, :2]
 
     def s_fig5() -> None:
         ld = loads()
@@ -346,37 +319,35 @@ def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool 
 
     def s_fig15(rotor: str) -> Callable[[], None]:
         def go() -> None:
+            from .studies import coupled_vs_ideal
+
             ld = loads()
             cfg = base.with_values({"integrator.t_end": t_end_comp})
             system = build_system(cfg)
             load = screwdyn.PeriodicLoad(ld.angle, getattr(ld, rotor), system.speed)
-            run = system.simulate(load, **simulate_kwargs(cfg))
+            kw = simulate_kwargs(cfg)
+            t_end, dt = kw.pop("t_end"), kw.pop("dt")
+            cmp_ = coupled_vs_ideal(system, load, t_end=t_end, dt=dt, **kw)
+            run = cmp_.run
             run.save(out / f"compression_{rotor}.h5", case=cfg.with_values(
                 {"excitation.type": "compression", "excitation.rotor": rotor}))
-            r = ideal(rotor)
-            ang = np.asarray(ld.angle)
-            period = float(ang[-1] - ang[0])
-            theta = np.mod(system.speed * run.time, period) + ang[0]
-            ideal_t = np.column_stack([np.interp(theta, ang, r[:, k]) for k in (0, 1)])
+            ideal_t = cmp_.ideal[:, 0, :2]
             plotting.plot_bearing_loads(run, 0, ("fx", "fy"), ideal=(run.time, ideal_t),
                                         path=out / f"fig15_suction_forces_{rotor}.png",
                                         title=f"Fig. 15: suction bearing forces ({rotor}), "
                                         "coupled vs ideal")
-            peak_c = float(np.max(np.abs(run.bearing_loads[:, 0, 0])))
-            peak_i = float(np.max(np.abs(r[:, 0])))
-            rep.numbers[f"coupled_peak_suction_x_{rotor}"] = peak_c
-            rep.numbers[f"ideal_peak_suction_x_{rotor}"] = peak_i
-            rep.numbers[f"ratio_{rotor}"] = peak_c / peak_i if peak_i > 0 else float("nan")
-            peak_cy = float(np.max(np.abs(run.bearing_loads[:, 0, 1])))
-            peak_iy = float(np.max(np.abs(r[:, 1])))
-            rep.numbers[f"ratio_y_{rotor}"] = peak_cy / peak_iy if peak_iy > 0 else float("nan")
+            rep.numbers[f"coupled_peak_suction_x_{rotor}"] = float(
+                np.max(np.abs(cmp_.coupled[:, 0, 0])))
+            rep.numbers[f"ideal_peak_suction_x_{rotor}"] = float(
+                np.max(np.abs(cmp_.ideal[:, 0, 0])))
+            rep.numbers[f"ratio_{rotor}"] = float(cmp_.peak_ratio[0, 0])
+            rep.numbers[f"ratio_y_{rotor}"] = float(cmp_.peak_ratio[0, 1])
             # Fig. 16: spectra of the suction force x, ideal against coupled
+            fq, a_ideal, a_coupled = cmp_.spectra(support=0, component=0)
+            keep = fq <= 15000
             f16, axes = plotting._figure(2, height=2.4)
-            for ax, (lbl, sig) in zip(axes[:, 0], (("ideal", ideal_t[:, 0]),
-                                                   ("coupled", run.bearing_loads[:, 0, 0]))):
-                fq, am = plotting.spectrum(run.time, sig)
-                keep = fq <= 15000
-                ax.plot(fq[keep], am[keep], lw=0.7)
+            for ax, (lbl, amp) in zip(axes[:, 0], (("ideal", a_ideal), ("coupled", a_coupled))):
+                ax.plot(fq[keep], amp[keep], lw=0.7)
                 ax.set_ylabel(f"{lbl} R_sx (N)")
                 ax.grid(alpha=0.3)
             axes[-1, 0].set_xlabel("frequency (Hz)")

@@ -134,23 +134,6 @@ def test_progress_bar() -> None:
     assert quiet.getvalue() == "" and bar.fraction == 0.3
 
 
-def test_simple_support_reactions_balance() -> None:
-    # Oracles: static balance of forces and moments (API.md sign conventions); a load
-    # midway between the supports splits equally.
-    rng = np.random.default_rng(3)
-    f = rng.normal(size=(20, 6)) * [500, 300, 100, 5, 40, 10]
-    zl, zs, zd = 0.048, 0.0795, -0.072
-    r = report.simple_support_reactions(f, zl, zs, zd)
-    np.testing.assert_allclose(f[:, 0] + r[:, 0] + r[:, 2], 0, atol=1e-9)
-    np.testing.assert_allclose(f[:, 1] + r[:, 1] + r[:, 3], 0, atol=1e-9)
-    my = f[:, 4] + zl * f[:, 0] + zs * r[:, 0] + zd * r[:, 2]
-    mx = f[:, 3] - zl * f[:, 1] - zs * r[:, 1] - zd * r[:, 3]
-    np.testing.assert_allclose(my, 0, atol=1e-9)
-    np.testing.assert_allclose(mx, 0, atol=1e-9)
-    mid = report.simple_support_reactions([[100.0, 0, 0, 0, 0]], 0.0, 0.1, -0.1)
-    np.testing.assert_allclose(mid, [[-50.0, 0, -50.0, 0]])
-
-
 class FakeCompressor:
     """Stand-in for Compressor with the attributes report.py uses (synthetic loads)."""
 
@@ -186,6 +169,14 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     for fig in ("4", "5", "10", "11", "12", "13", "14", "15 (male)", "16 (female)"):
         assert fig in rep.figures
     assert np.isfinite(rep.numbers["ratio_male"]) and rep.numbers["ratio_male"] > 0
+    # ideal suction force x by hand: two simple supports at +79.5 / -72 mm, load at +48 mm;
+    # force balance and moment balance about y (my = z fx) give
+    # R_sx = -(My + (z_l - z_d) Fx) / (z_s - z_d)
+    ld = FakeCompressor().compression_loads()
+    fx, my = ld.male[:, 0], ld.male[:, 4]
+    r_sx = -(my + (0.048 + 0.072) * fx) / (0.0795 + 0.072)
+    assert rep.numbers["ideal_peak_suction_x_male"] == pytest.approx(np.max(np.abs(r_sx)),
+                                                                     rel=1e-12)
     text = (tmp_path / "summary.md").read_text()
     assert "| f_b, dominant frequency of x (Hz) | ~2280 |" in text
     # and without a compressor those sections are skipped with a message, not a crash

@@ -426,6 +426,12 @@ def _write_summary(rep: PaperReport, quick: bool) -> None:
     ]
     for q, paper, ours, note in rows:
         lines.append(f"| {q} | {paper} | {_fmt(ours)} | {note} |")
+    from .results import write_csv
+
+    write_csv(rep.out_dir / "summary.csv",
+              [{"quantity": q, "paper": paper,
+                "screwdyn": float(ours) if ours is not None else float("nan"), "note": note}
+               for q, paper, ours, note in rows])
     lines += ["", "## Parameter studies (Figs 13-14)", ""]
     for key, rows_ in rep.studies.items():
         lines.append(f"**{key}**: value -> f_b / f_z / f_i (Hz)")

@@ -48,6 +48,12 @@ def test_run_writes_results_and_plots(tmp_path: Path, capsys: pytest.CaptureFixt
     assert rc == 0
     back = results.load_run(tmp_path / "run.h5")
     assert back.case["rotor"]["mass"] == 2.5
+    from screwdyn.casefile import load_case, parse_case
+
+    # the stored case is the whole case: it re-parses to the configuration that ran
+    ran = load_case(QUICK).with_values({"integrator.t_end": 2e-3, "integrator.dt": 1e-5,
+                                        "rotor.mass": 2.5})
+    assert parse_case(back.case, source=ran.source, base_dir=ran.base_dir) == ran
     assert back.case["integrator"]["t_end"] == 2e-3
     assert back.displacement.shape == (back.time.size, 5)
     assert back.bearing_loads.shape == (back.time.size, 3, 5)
@@ -177,6 +183,12 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     r_sx = -(my + (0.048 + 0.072) * fx) / (0.0795 + 0.072)
     assert rep.numbers["ideal_peak_suction_x_male"] == pytest.approx(np.max(np.abs(r_sx)),
                                                                      rel=1e-12)
+    import csv
+
+    with open(tmp_path / "summary.csv", newline="") as fh:
+        table = {r["quantity"]: r for r in csv.DictReader(fh)}
+    assert float(table["f_b, dominant frequency of x (Hz)"]["screwdyn"]) == rep.numbers["f_b"]
+    assert table["f_b, dominant frequency of x (Hz)"]["paper"] == "~2280"
     text = (tmp_path / "summary.md").read_text()
     assert "| f_b, dominant frequency of x (Hz) | ~2280 |" in text
     # and without a compressor those sections are skipped with a message, not a crash

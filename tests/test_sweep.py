@@ -178,3 +178,20 @@ def test_lost_worker_is_recorded_and_sweep_resumes(tmp_path: Path) -> None:
     res2 = sweep.run_sweep(cfg, vary, out, workers=1, runner=dying_runner)
     assert [c.status for c in res2.cases] == ["cached" if saved_before else "ok", "ok"]
     assert len(calls(tmp_path)) == 2 + (1 - saved_before)
+
+
+def test_dask_worker_processes(tmp_path: Path) -> None:
+    # Oracle: with worker *processes* (cases and results pickled across processes) the real
+    # engine gives the same metrics as running the case in this process.
+    distributed = pytest.importorskip("distributed")
+    from screwdyn.casefile import load_case, run_case
+
+    case = load_case(Path(__file__).resolve().parents[1] / "examples" / "quick.toml")
+    case = case.with_values({"integrator.t_end": 2e-3, "integrator.dt": 1e-5})
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        res = sweep.run_sweep(case, {"rotor.mass": [2.0]}, tmp_path, executor=client)
+    assert res.cases[0].status == "ok"
+    here = sweep.default_metrics(run_case(case.with_value("rotor.mass", 2.0)))
+    assert res.cases[0].metrics == here

@@ -163,15 +163,19 @@ def cmd_paper(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``screwdyn`` command."""
+    # --quiet works before and after the command; in the sub-parsers its default is
+    # SUPPRESS so that it does not overwrite a --quiet given before the command.
     common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("-q", "--quiet", action="store_true",
+    common.add_argument("-q", "--quiet", action="store_true", default=argparse.SUPPRESS,
                         help="print nothing but errors; no progress bars")
     parser = argparse.ArgumentParser(
-        prog="screwdyn", parents=[common],
+        prog="screwdyn",
         description="Rotor-bearing dynamics and compression loads of twin-screw compressors. "
                     "All case values are SI (m, kg, s, N, Pa, rad); see docs/casefile.md.",
         epilog="exit status: 0 ok, 1 solver failure or failed sweep cases, 2 bad input, "
                "130 interrupted")
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="print nothing but errors; no progress bars")
     parser.add_argument("--version", action="store_true", help="print the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 

@@ -69,6 +69,11 @@ def test_quiet_prints_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     assert main(["run", str(QUICK), "--quiet", "--out", str(tmp_path), *SHORT]) == 0
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err == ""
+    assert main(["-q", "run", str(QUICK), "--out", str(tmp_path), *SHORT]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err == ""
+    assert main(["run", str(QUICK), "--out", str(tmp_path), *SHORT]) == 0
+    assert "wrote" in capsys.readouterr().out  # and without -q it does print
 
 
 @pytest.mark.parametrize(("text", "field"), [

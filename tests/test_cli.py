@@ -221,3 +221,23 @@ def test_run_other_integrators_and_unavailable_pieces(tmp_path: Path,
     assert rc == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not available" in err[0] and "paper1997_compressor" in err[0]
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_follows_the_engine() -> None:
+    # Oracle: on a terminal stream the bar is drawn by the engine's progress callbacks (the
+    # engine polls every 8192 steps: 30000 steps give intermediate draws) and ends at 100 %.
+    from screwdyn.casefile import load_case, run_case
+
+    term = _Terminal()
+    cfg = load_case(QUICK).with_values({"integrator.t_end": 3e-2, "integrator.dt": 1e-6})
+    with ProgressBar("simulate", stream=term, min_interval=0.0) as bar:
+        run_case(cfg, progress=bar)
+        bar(1.0)
+    text = term.getvalue()
+    assert bar.enabled and text.count("\r") >= 2
+    assert "100.0%" in text.rsplit("\r", 1)[-1]

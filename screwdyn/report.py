@@ -115,6 +115,23 @@ def _frequencies(run: Any) -> dict[str, Any]:
     return out
 
 
+def _geometry_reactions(ld: Any) -> np.ndarray | None:
+    """``ld.bearing_reactions()`` of the male rotor as (n, >=2) [R_sx, R_sy, ...], if the
+    geometry engine provides it in that form; None otherwise."""
+    fn = getattr(ld, "bearing_reactions", None)
+    if fn is None:
+        return None
+    try:
+        r = fn()
+        r = getattr(r, "male", r)
+        arr = np.asarray(r, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if arr.ndim != 2 or arr.shape[0] != np.size(ld.angle) or arr.shape[1] < 2:
+        return None
+    return arr
+
+
 class _Section:
     """Run one report section; engine pieces missing -> skipped with a message."""
 
@@ -308,6 +325,11 @@ def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool 
         a = np.degrees(np.asarray(ld.angle))
         axes[0, 0].plot(a, r[:, 0], "-+", ms=3, label="R_sx")
         axes[0, 0].plot(a, r[:, 1], "-o", ms=3, label="R_sy")
+        geo = _geometry_reactions(ld)
+        if geo is not None:  # the compressor's own simple-support statics, as a cross-check
+            axes[0, 0].plot(a, geo[:, 0], "k--", lw=0.8, label="R_sx (Compressor)")
+            rep.numbers["compressor_ideal_peak_suction_x_male"] = float(np.max(np.abs(
+                geo[:, 0])))
         axes[0, 0].set_xlabel("male rotor angle (deg)")
         axes[0, 0].set_ylabel("force on rotor (N)")
         axes[0, 0].legend()
@@ -423,6 +445,8 @@ def _write_summary(rep: PaperReport, quick: bool) -> None:
          ""),
         ("coupled peak suction force x, male (N)", "Fig. 15",
          n.get("coupled_peak_suction_x_male"), ""),
+        ("ideal peak suction force x by Compressor.bearing_reactions (N)", "Fig. 5",
+         n.get("compressor_ideal_peak_suction_x_male"), "cross-check of the statics"),
     ]
     for q, paper, ours, note in rows:
         lines.append(f"| {q} | {paper} | {_fmt(ours)} | {note} |")

@@ -152,7 +152,11 @@ class FakeCompressor:
         a = np.linspace(0.0, 2 * np.pi / 6, n_angles)
         s = np.sin(6 * a)[:, None]
         male = np.array([-600.0, 100.0, 250.0, 6.0, 40.0, 30.0]) * (1.2 + 0.3 * s)
-        return SimpleNamespace(angle=a, male=male, female=male * 0.5)
+        ld = SimpleNamespace(angle=a, male=male, female=male * 0.5)
+        ld.bearing_reactions = lambda: np.column_stack([male[:, 0] * 0.7, male[:, 1] * 0.7,
+                                                        male[:, 0] * 0.3, male[:, 1] * 0.3,
+                                                        male[:, 2]])
+        return ld
 
     def volume_curve(self) -> tuple[np.ndarray, np.ndarray]:
         a = np.linspace(0, 8, 50)
@@ -188,6 +192,9 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     r_sx = -(my + (0.048 + 0.072) * fx) / (0.0795 + 0.072)
     assert rep.numbers["ideal_peak_suction_x_male"] == pytest.approx(np.max(np.abs(r_sx)),
                                                                      rel=1e-12)
+    # the compressor's own reactions are reported beside ours (fake: 0.7 Fx)
+    assert rep.numbers["compressor_ideal_peak_suction_x_male"] == pytest.approx(
+        0.7 * np.max(np.abs(ld.male[:, 0])), rel=1e-12)
     import csv
 
     with open(tmp_path / "summary.csv", newline="") as fh:

@@ -123,6 +123,13 @@ def _as_array(run: Any, name: str, ndim: int) -> np.ndarray:
     return arr
 
 
+class _Unsaved:
+    """Wrap a SavedRun so that :func:`_extract` validates it instead of passing it through."""
+
+    def __init__(self, run: SavedRun) -> None:
+        self.__dict__.update(run.__dict__)
+
+
 def _extract(run: Any) -> SavedRun:
     """Validate a run-like object and copy its arrays into a :class:`SavedRun`."""
     if isinstance(run, SavedRun):
@@ -328,7 +335,8 @@ def load_run(path: str | os.PathLike[str]) -> SavedRun:
                 attrs={"screwdyn_version": str(h5.attrs.get("screwdyn_version", "")),
                        "created": str(h5.attrs.get("created", ""))},
             )
-        except (KeyError, OSError, json.JSONDecodeError) as exc:
+            _extract(_Unsaved(out))  # shapes consistent with each other
+        except (KeyError, OSError, RuntimeError, TypeError, ValueError) as exc:
             raise ValueError(f"{p}: damaged results file ({exc})") from None
     return out
 

@@ -10,6 +10,8 @@ from typing import Any
 import h5py
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from screwdyn import results
 
@@ -110,6 +112,12 @@ def test_incomplete_and_garbage_files_are_rejected(tmp_path: Path) -> None:
         results.load_run(truncated)
     with pytest.raises(FileNotFoundError):
         results.load_run(tmp_path / "missing.h5")
+    with h5py.File(path, "a") as h5:  # consistent-looking file, inconsistent shapes
+        h5.attrs["complete"] = True
+        del h5["velocity"]
+        h5["velocity"] = np.zeros((3, 5))
+    with pytest.raises(ValueError, match=r"run\.velocity"):
+        results.load_run(path)
 
 
 def test_bad_runs_are_rejected(tmp_path: Path) -> None:
@@ -144,3 +152,38 @@ def test_to_xarray_labels() -> None:
         ds["bearing_loads"].sel(support="discharge", dof="y").values, run.bearing_loads[:, 1, 1])
     np.testing.assert_array_equal(ds["displacement"].sel(dof="phi").values,
                                   run.displacement[:, 4])
+
+
+# ---------------------------------------------------------------- damaged files
+
+
+
+@pytest.fixture(scope="module")
+def good_file_bytes(tmp_path_factory: pytest.TempPathFactory) -> bytes:
+    path = results.save_run(fake_run(n=9), tmp_path_factory.mktemp("good") / "run.h5",
+                            case={"rotor": {"mass": 1.0}})
+    return path.read_bytes()
+
+
+@settings(max_examples=120, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(cut=st.integers(0, 10**6), flips=st.lists(st.tuples(st.integers(0, 10**6),
+                                                           st.integers(1, 255)), max_size=8))
+def test_truncated_or_corrupted_files_raise_value_error(
+        tmp_path: Path, good_file_bytes: bytes, cut: int, flips: list[tuple[int, int]]) -> None:
+    # Oracle: a truncated or bit-flipped results file either loads with the right shapes or
+    # raises ValueError naming the file -- never another exception or a crash.
+    data = bytearray(good_file_bytes)
+    for pos, x in flips:
+        data[pos % len(data)] ^= x
+    data = data[: cut % (len(data) + 1)]
+    path = tmp_path / "damaged.h5"
+    path.write_bytes(bytes(data))
+    try:
+        back = results.load_run(path)
+    except ValueError as exc:
+        assert "damaged.h5" in str(exc)
+        return
+    n = back.time.size
+    assert back.displacement.shape == back.velocity.shape == (n, 5)
+    assert back.bearing_loads.shape == (n, len(back.support_names), 5)

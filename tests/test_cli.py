@@ -248,3 +248,30 @@ def test_progress_bar_follows_the_engine() -> None:
     text = term.getvalue()
     assert bar.enabled and text.count("\r") >= 2
     assert "100.0%" in text.rsplit("\r", 1)[-1]
+
+
+def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
+    # Oracle: SIGINT during a long run stops it promptly with exit status 130, and no
+    # results file (complete-looking or partial) and no temporary file are left.
+    import signal
+    import time
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, "-m", "screwdyn.cli", "run", str(QUICK), "--out",
+                             str(tmp_path), "--set", "integrator.t_end=20.0", "--set",
+                             "integrator.dt=1e-6"], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not proc.stdout.readline().startswith("running"):  # the solve has started
+            assert time.monotonic() < deadline
+        time.sleep(0.5)
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+        assert time.monotonic() - t0 < 5.0
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []

@@ -456,7 +456,22 @@ def _write_summary(rep: PaperReport, quick: bool) -> None:
               [{"quantity": q, "paper": paper,
                 "screwdyn": float(ours) if ours is not None else float("nan"), "note": note}
                for q, paper, ours, note in rows])
-    lines += ["", "## Parameter studies (Figs 13-14)", ""]
+    lines += ["", "## Parameter studies (Figs 13-14)", "",
+              "Change of each frequency over the studied range, (last - first) / first, "
+              "beside what the paper says:", "",
+              "| study | range | f_b | f_z | f_i | paper |", "|---|---|---|---|---|---|"]
+    claims = {"n_rollers": "f_b, f_i rise with the rollers; f_z unchanged",
+              "n_balls": "f_z varies with the balls; f_b, f_i unchanged",
+              "mass": "f_b, f_z fall with the mass; f_i no significant change",
+              "inertia": "f_b little changed; f_i varies with I"}
+    for key, st in rep.studies.items():
+        def rel(k: str, st: dict[str, list[float]] = st) -> str:
+            a, b = st[k][0], st[k][-1]
+            return f"{(b - a) / a:+.1%}" if a and math.isfinite(a) and math.isfinite(b) \
+                else "-"
+        lines.append(f"| {key} | {_fmt(st['value'][0])} .. {_fmt(st['value'][-1])} | "
+                     f"{rel('f_b')} | {rel('f_z')} | {rel('f_i')} | {claims.get(key, '')} |")
+    lines.append("")
     for key, rows_ in rep.studies.items():
         lines.append(f"**{key}**: value -> f_b / f_z / f_i (Hz)")
         lines.append("")

@@ -203,6 +203,9 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     assert table["f_b, dominant frequency of x (Hz)"]["paper"] == "~2280"
     text = (tmp_path / "summary.md").read_text()
     assert "| f_b, dominant frequency of x (Hz) | ~2280 |" in text
+    # the paper's Fig. 14 trend: f_b falls with the rotor mass (1 -> 4 kg, 2 points)
+    assert rep.studies["mass"]["f_b"][-1] < 0.7 * rep.studies["mass"]["f_b"][0]
+    assert "| mass | 1 .. 4 |" in text
     # and without a compressor those sections are skipped with a message, not a crash
     monkeypatch.delattr(screwdyn.cases, "paper1997_compressor")
     assert main(["paper", "--quick", "--out", str(tmp_path / "p2")]) == 0

@@ -214,7 +214,9 @@ def build_parser() -> argparse.ArgumentParser:
     case_arg(p)
     p.add_argument("--vary", action="append", required=True, metavar="FIELD=VALUES",
                    help="field and values: FIELD=V1,V2,... or FIELD=START:STOP:NUM "
-                        "(NUM points, inclusive), e.g. bearings.suction.n_rollers=10,12,14 "
+                        "(NUM points, inclusive), e.g. bearings.suction.n_rollers=10,12,14; "
+                        "link fields with + to give them the same value: "
+                        "bearings.suction.n_rollers+bearings.discharge.n_rollers=10,12 "
                         "(repeatable: the product is swept)")
     p.add_argument("--out", metavar="DIR",
                    help="output directory (default: results/<case.name>-sweep)")

@@ -1,7 +1,8 @@
 """Parameter sweeps over any numeric case field, locally or on Dask distributed.
 
 A sweep is the Cartesian product of values of one or more dotted case fields
-(``rotor.mass``, ``bearings.suction.n_rollers``, ...).  Every case runs through one code
+(``rotor.mass``, ``bearings.suction.n_rollers``, ...); an axis ``a+b`` sets several fields
+to the same value.  Every case runs through one code
 path: ``executor.submit(fn, *args)`` and a done-callback, which both
 :class:`concurrent.futures.ProcessPoolExecutor` (the local default) and
 :class:`distributed.Client` (``scheduler=ADDRESS``) provide.
@@ -55,6 +56,9 @@ SWEEP_FORMAT = "screwdyn-sweep"
 def parse_vary(text: str) -> tuple[str, list[float]]:
     """Parse ``PARAM=V1,V2,...`` or ``PARAM=START:STOP:NUM`` (NUM points, inclusive).
 
+    ``PARAM`` may link several fields with ``+`` (``a+b=1,2``): they take the same value on
+    one axis of the grid, e.g. both roller bearings' ``n_rollers`` as in the paper's Fig. 13.
+
     Raises
     ------
     ValueError
@@ -92,7 +96,8 @@ def _normalise_vary(cfg: CaseConfig, vary: Mapping[str, Sequence[float]]) -> dic
                          f"got {vary!r}")
     out: dict[str, list] = {}
     for path, values in vary.items():
-        kind = numeric_field(cfg, path)
+        kinds = {numeric_field(cfg, part) for part in _linked(path)}
+        kind = "int" if kinds == {"int"} else "float"
         vals = list(values)
         if not vals:
             raise ValueError(f"vary[{path!r}]: expected at least one value")
@@ -108,9 +113,14 @@ def _normalise_vary(cfg: CaseConfig, vary: Mapping[str, Sequence[float]]) -> dic
             vals = [float(v) for v in vals]
         # validate each value now, before any work is sent out
         for v in vals:
-            cfg.with_value(path, v)
+            cfg.with_values(dict.fromkeys(_linked(path), v))
         out[path] = vals
     return out
+
+
+def _linked(axis: str) -> list[str]:
+    """The fields one sweep axis sets: ``a+b`` sets fields a and b to the same value."""
+    return [part.strip() for part in axis.split("+")]
 
 
 def case_key(case_dict: Mapping[str, Any]) -> str:
@@ -345,7 +355,8 @@ def run_sweep(case: CaseConfig, vary: Mapping[str, Sequence[float]],
     todo: list[tuple[CaseOutcome, dict[str, Any]]] = []
     for combo in itertools.product(*(params[n] for n in names)):
         values = dict(zip(names, combo))
-        cfg = case.with_values(values)
+        cfg = case.with_values({part: v for axis, v in values.items()
+                                for part in _linked(axis)})
         cdict = cfg.to_dict()
         key = case_key(cdict)
         oc = CaseOutcome(params=values, key=key)

@@ -195,3 +195,37 @@ def test_dask_worker_processes(tmp_path: Path) -> None:
     assert res.cases[0].status == "ok"
     here = sweep.default_metrics(run_case(case.with_value("rotor.mass", 2.0)))
     assert res.cases[0].metrics == here
+
+
+def test_linked_axis_sets_both_fields(tmp_path: Path) -> None:
+    # Oracle: an axis "a+b" writes the same value into both fields of each case (read back
+    # from the case stored in each case file); a bad linked field is named.
+    cfg = parse_case({"case": {"description": str(tmp_path / "calls.txt")},
+                      "bearings": {"only": {"preset": "nu205", "position": 0.01},
+                                   "other": {"preset": "nu205", "position": -0.01}}})
+    axis = "bearings.only.n_rollers+bearings.other.n_rollers"
+    assert sweep.parse_vary(f"{axis}=10,14")[0] == axis
+    res = sweep.run_sweep(cfg, {axis: [10, 14]}, tmp_path / "o", executor=_Inline(),
+                          runner=oscillator_runner)
+    from screwdyn import results
+
+    for c, n in zip(res.cases, (10, 14)):
+        stored = results.load_run(tmp_path / "o" / c.file).case["bearings"]
+        assert stored["only"]["n_rollers"] == stored["other"]["n_rollers"] == n
+    with pytest.raises(CaseError, match=r"bearings\.nope\.n_rollers"):
+        sweep.run_sweep(cfg, {"bearings.only.n_rollers+bearings.nope.n_rollers": [10]},
+                        tmp_path / "o")
+
+
+class _Inline:
+    """The smallest Executor: runs each call at submit (shows the executor contract)."""
+
+    def submit(self, fn, *args):  # type: ignore[no-untyped-def]
+        from concurrent.futures import Future
+
+        fut: Future = Future()
+        try:
+            fut.set_result(fn(*args))
+        except BaseException as exc:  # noqa: BLE001
+            fut.set_exception(exc)
+        return fut

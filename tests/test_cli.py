@@ -20,12 +20,13 @@ from screwdyn.progress import ProgressBar
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "examples" / "quick.toml"
 SHORT = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5"]
+# child processes import the same screwdyn as this process (installed or a developer build)
+CHILD_ENV = dict(os.environ, PYTHONPATH=str(Path(screwdyn.__file__).resolve().parents[1]))
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
     return subprocess.run([sys.executable, "-m", "screwdyn.cli", *args], capture_output=True,
-                          text=True, env=env, timeout=120)
+                          text=True, env=CHILD_ENV, timeout=120)
 
 
 @pytest.mark.parametrize("cmd", [[], ["paper"], ["run"], ["sweep"], ["check"]])
@@ -259,10 +260,9 @@ def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
     import signal
     import time
 
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
     proc = subprocess.Popen([sys.executable, "-m", "screwdyn.cli", "run", str(QUICK), "--out",
                              str(tmp_path), "--set", "integrator.t_end=20.0", "--set",
-                             "integrator.dt=1e-6"], env=env, stdout=subprocess.PIPE,
+                             "integrator.dt=1e-6"], env=CHILD_ENV, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 60

@@ -724,6 +724,14 @@ def build_compressor(cfg: CaseConfig) -> Any:
         if g.center_distance is not None:
             given["center_distance"] = g.center_distance
         return comp.replace(**given) if given else comp
+    case_path = {"length": "geometry.length", "wrap_angle": "geometry.wrap_angle",
+                 "suction_close": "ports.suction_close",
+                 "discharge_open": "ports.discharge_open", "p_suction": "pressures.suction",
+                 "p_discharge": "pressures.discharge"}
+    for key, fpath in case_path.items():
+        if key not in given:
+            raise CaseError(cfg.source, fpath, None,
+                            f"required when geometry.source = {g.source!r}")
     if g.source == "generated":
         gen = _require(sd, "generate_rotors", "geometry.source = 'generated'")
         try:
@@ -746,10 +754,6 @@ def build_compressor(cfg: CaseConfig) -> Any:
                                 str(exc)) from None
         male, female = pair
     comp_cls = _require(sd, "Compressor", "building the compressor")
-    missing = [k for k in overrides if k not in given]
-    if missing:
-        raise CaseError(cfg.source, "geometry", g.source,
-                        "a non-paper compressor needs " + ", ".join(missing))
     try:
         return comp_cls(male=male, female=female, center_distance=g.center_distance, **given)
     except (TypeError, ValueError) as exc:

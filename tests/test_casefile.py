@@ -213,3 +213,15 @@ def test_garbled_files_raise_case_error(tmp_path_factory: pytest.TempPathFactory
             load_case(f)
         except CaseError as exc:
             assert "\n" not in str(exc)
+
+
+def test_generated_geometry_needs_its_fields(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Oracle: a generated compressor without its length is rejected naming geometry.length
+    # (a stand-in generator is used so the check is independent of the geometry engine).
+    import screwdyn
+
+    monkeypatch.setattr(screwdyn, "generate_rotors", lambda **kw: ("m", "f"), raising=False)
+    cfg = parse_case({"geometry": {"source": "generated", "male_lobes": 4, "female_lobes": 6,
+                                   "center_distance": 0.05}}, source="g.toml")
+    with pytest.raises(CaseError, match=r"^g\.toml: geometry\.length = None: required"):
+        casefile.build_compressor(cfg)

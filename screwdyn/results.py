@@ -9,7 +9,8 @@ Layout of a run file (``format = "screwdyn-run"``, ``format_version = 1``)::
     /support_positions   (n_support,)      m
     /support_names       (n_support,)      text
     /dof                 (5,)              text: x, y, z, theta, phi
-    root attributes: method, stats (JSON), case (JSON or empty), screwdyn_version,
+    root attributes: method, stats (JSON), case (JSON or empty), speed (rad/s),
+                     metadata (JSON: t_end, dt, tolerances), screwdyn_version,
                      created (UTC, ISO 8601), complete (written last; True)
 
 Every dataset carries ``dims`` and ``units`` attributes.  Files are written atomically: the
@@ -83,6 +84,10 @@ class SavedRun:
         The case the run was computed from (as a plain dictionary), when it was saved.
     attrs : dict
         Other file attributes (version, creation time).
+    speed : float
+        Rotor speed, rad/s (NaN if the run did not say).
+    metadata : dict
+        The run's integration settings (t_end, dt, tolerances), when it had them.
     """
 
     time: np.ndarray
@@ -95,6 +100,8 @@ class SavedRun:
     stats: dict[str, Any] = field(default_factory=dict)
     case: dict[str, Any] | None = None
     attrs: dict[str, Any] = field(default_factory=dict)
+    speed: float = float("nan")
+    metadata: dict[str, Any] = field(default_factory=dict)
 
     def __repr__(self) -> str:
         n = self.time.shape[0]
@@ -150,10 +157,13 @@ def _extract(run: Any) -> SavedRun:
     if len(names) != pos.shape[0]:
         raise ValueError(f"run.support_names: expected {pos.shape[0]} names, got {names!r}")
     stats = dict(getattr(run, "stats", {}) or {})
+    speed = getattr(run, "speed", float("nan"))
+    speed = float(speed) if isinstance(speed, (int, float, np.floating)) else float("nan")
     return SavedRun(time=time, displacement=disp, velocity=vel, bearing_loads=loads,
                     support_positions=pos, support_names=names,
                     method=str(getattr(run, "method", "")), stats=stats,
-                    case=None, attrs={})
+                    case=None, attrs={}, speed=speed,
+                    metadata=dict(getattr(run, "metadata", {}) or {}))
 
 
 def _case_to_dict(case: Any) -> dict[str, Any] | None:
@@ -246,6 +256,9 @@ def _write_hdf5(tmp: Path, data: SavedRun, case: dict[str, Any] | None) -> None:
         h5.create_dataset("dof", data=np.array(DOF_NAMES, dtype=object), dtype=str_dtype)
         h5.attrs["method"] = data.method
         h5.attrs["stats"] = json.dumps(data.stats, default=_json_default)
+        h5.attrs["speed"] = data.speed
+        h5.attrs["speed_units"] = "rad/s"
+        h5.attrs["metadata"] = json.dumps(data.metadata, default=_json_default)
         h5.attrs["case"] = json.dumps(case, default=_json_default) if case is not None else ""
         h5.attrs["screwdyn_version"] = str(__version__)
         h5.attrs["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat()
@@ -334,6 +347,8 @@ def load_run(path: str | os.PathLike[str]) -> SavedRun:
                 case=json.loads(case_text) if case_text else None,
                 attrs={"screwdyn_version": str(h5.attrs.get("screwdyn_version", "")),
                        "created": str(h5.attrs.get("created", ""))},
+                speed=float(h5.attrs.get("speed", float("nan"))),
+                metadata=json.loads(str(h5.attrs.get("metadata", "{}"))),
             )
             _extract(_Unsaved(out))  # shapes consistent with each other
         except (KeyError, OSError, RuntimeError, TypeError, ValueError) as exc:

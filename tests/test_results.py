@@ -187,3 +187,22 @@ def test_truncated_or_corrupted_files_raise_value_error(
     n = back.time.size
     assert back.displacement.shape == back.velocity.shape == (n, 5)
     assert back.bearing_loads.shape == (n, len(back.support_names), 5)
+
+
+def test_engine_run_round_trip(tmp_path: Path) -> None:
+    # Oracle: a real screwdyn.Run saved with Run.save reloads bit for bit, with its speed and
+    # integration settings.
+    import screwdyn
+
+    system = screwdyn.cases.paper1997_system()
+    run = system.simulate(screwdyn.cases.paper1997_impulse(), t_end=1e-3, dt=1e-5)
+    run.save(str(tmp_path / "r.h5"), case={"note": "engine"})
+    back = results.load_run(tmp_path / "r.h5")
+    for name in ("time", "displacement", "velocity", "bearing_loads", "support_positions"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(run, name))
+    assert back.support_names == list(run.support_names)
+    assert back.stats == run.stats and back.method == run.method
+    assert back.speed == run.speed and back.metadata == run.metadata
+    assert back.case == {"note": "engine"}
+    ds = run.to_xarray()
+    np.testing.assert_array_equal(ds["bearing_loads"].values, run.bearing_loads)

@@ -20,13 +20,13 @@ from screwdyn.progress import ProgressBar
 ROOT = Path(__file__).resolve().parents[1]
 QUICK = ROOT / "examples" / "quick.toml"
 SHORT = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5"]
+# child processes import the same screwdyn as this process (installed or a developer build)
+CHILD_ENV = dict(os.environ, PYTHONPATH=str(Path(screwdyn.__file__).resolve().parents[1]))
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
-    # the child imports the same screwdyn as this process (installed or a developer build)
-    env = dict(os.environ, PYTHONPATH=str(Path(screwdyn.__file__).resolve().parents[1]))
     return subprocess.run([sys.executable, "-m", "screwdyn.cli", *args], capture_output=True,
-                          text=True, env=env, timeout=120)
+                          text=True, env=CHILD_ENV, timeout=120)
 
 
 @pytest.mark.parametrize("cmd", [[], ["paper"], ["run"], ["sweep"], ["check"]])
@@ -49,6 +49,12 @@ def test_run_writes_results_and_plots(tmp_path: Path, capsys: pytest.CaptureFixt
     assert rc == 0
     back = results.load_run(tmp_path / "run.h5")
     assert back.case["rotor"]["mass"] == 2.5
+    from screwdyn.casefile import load_case, parse_case
+
+    # the stored case is the whole case: it re-parses to the configuration that ran
+    ran = load_case(QUICK).with_values({"integrator.t_end": 2e-3, "integrator.dt": 1e-5,
+                                        "rotor.mass": 2.5})
+    assert parse_case(back.case, source=ran.source, base_dir=ran.base_dir) == ran
     assert back.case["integrator"]["t_end"] == 2e-3
     assert back.displacement.shape == (back.time.size, 5)
     assert back.bearing_loads.shape == (back.time.size, 3, 5)
@@ -64,6 +70,11 @@ def test_quiet_prints_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     assert main(["run", str(QUICK), "--quiet", "--out", str(tmp_path), *SHORT]) == 0
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err == ""
+    assert main(["-q", "run", str(QUICK), "--out", str(tmp_path), *SHORT]) == 0
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err == ""
+    assert main(["run", str(QUICK), "--out", str(tmp_path), *SHORT]) == 0
+    assert "wrote" in capsys.readouterr().out  # and without -q it does print
 
 
 @pytest.mark.parametrize(("text", "field"), [
@@ -135,23 +146,6 @@ def test_progress_bar() -> None:
     assert quiet.getvalue() == "" and bar.fraction == 0.3
 
 
-def test_simple_support_reactions_balance() -> None:
-    # Oracles: static balance of forces and moments (API.md sign conventions); a load
-    # midway between the supports splits equally.
-    rng = np.random.default_rng(3)
-    f = rng.normal(size=(20, 6)) * [500, 300, 100, 5, 40, 10]
-    zl, zs, zd = 0.048, 0.0795, -0.072
-    r = report.simple_support_reactions(f, zl, zs, zd)
-    np.testing.assert_allclose(f[:, 0] + r[:, 0] + r[:, 2], 0, atol=1e-9)
-    np.testing.assert_allclose(f[:, 1] + r[:, 1] + r[:, 3], 0, atol=1e-9)
-    my = f[:, 4] + zl * f[:, 0] + zs * r[:, 0] + zd * r[:, 2]
-    mx = f[:, 3] - zl * f[:, 1] - zs * r[:, 1] - zd * r[:, 3]
-    np.testing.assert_allclose(my, 0, atol=1e-9)
-    np.testing.assert_allclose(mx, 0, atol=1e-9)
-    mid = report.simple_support_reactions([[100.0, 0, 0, 0, 0]], 0.0, 0.1, -0.1)
-    np.testing.assert_allclose(mid, [[-50.0, 0, -50.0, 0]])
-
-
 class FakeCompressor:
     """Stand-in for Compressor with the attributes report.py uses (synthetic loads)."""
 
@@ -159,7 +153,11 @@ class FakeCompressor:
         a = np.linspace(0.0, 2 * np.pi / 6, n_angles)
         s = np.sin(6 * a)[:, None]
         male = np.array([-600.0, 100.0, 250.0, 6.0, 40.0, 30.0]) * (1.2 + 0.3 * s)
-        return SimpleNamespace(angle=a, male=male, female=male * 0.5)
+        ld = SimpleNamespace(angle=a, male=male, female=male * 0.5)
+        ld.bearing_reactions = lambda: np.column_stack([male[:, 0] * 0.7, male[:, 1] * 0.7,
+                                                        male[:, 0] * 0.3, male[:, 1] * 0.3,
+                                                        male[:, 2]])
+        return ld
 
     def volume_curve(self) -> tuple[np.ndarray, np.ndarray]:
         a = np.linspace(0, 8, 50)
@@ -187,8 +185,28 @@ def test_paper_report_quick(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
     for fig in ("4", "5", "10", "11", "12", "13", "14", "15 (male)", "16 (female)"):
         assert fig in rep.figures
     assert np.isfinite(rep.numbers["ratio_male"]) and rep.numbers["ratio_male"] > 0
+    # ideal suction force x by hand: two simple supports at +79.5 / -72 mm, load at +48 mm;
+    # force balance and moment balance about y (my = z fx) give
+    # R_sx = -(My + (z_l - z_d) Fx) / (z_s - z_d)
+    ld = FakeCompressor().compression_loads()
+    fx, my = ld.male[:, 0], ld.male[:, 4]
+    r_sx = -(my + (0.048 + 0.072) * fx) / (0.0795 + 0.072)
+    assert rep.numbers["ideal_peak_suction_x_male"] == pytest.approx(np.max(np.abs(r_sx)),
+                                                                     rel=1e-12)
+    # the compressor's own reactions are reported beside ours (fake: 0.7 Fx)
+    assert rep.numbers["compressor_ideal_peak_suction_x_male"] == pytest.approx(
+        0.7 * np.max(np.abs(ld.male[:, 0])), rel=1e-12)
+    import csv
+
+    with open(tmp_path / "summary.csv", newline="") as fh:
+        table = {r["quantity"]: r for r in csv.DictReader(fh)}
+    assert float(table["f_b, dominant frequency of x (Hz)"]["screwdyn"]) == rep.numbers["f_b"]
+    assert table["f_b, dominant frequency of x (Hz)"]["paper"] == "~2280"
     text = (tmp_path / "summary.md").read_text()
     assert "| f_b, dominant frequency of x (Hz) | ~2280 |" in text
+    # the paper's Fig. 14 trend: f_b falls with the rotor mass (1 -> 4 kg, 2 points)
+    assert rep.studies["mass"]["f_b"][-1] < 0.7 * rep.studies["mass"]["f_b"][0]
+    assert "| mass | 1 .. 4 |" in text
     # and without a compressor those sections are skipped with a message, not a crash
     monkeypatch.delattr(screwdyn.cases, "paper1997_compressor")
     assert main(["paper", "--quick", "--out", str(tmp_path / "p2")]) == 0
@@ -214,3 +232,49 @@ def test_run_other_integrators_and_unavailable_pieces(tmp_path: Path,
     assert rc == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not available" in err[0] and "paper1997_compressor" in err[0]
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_follows_the_engine() -> None:
+    # Oracle: on a terminal stream the bar is drawn by the engine's progress callbacks (the
+    # engine polls every 8192 steps: 30000 steps give intermediate draws) and ends at 100 %.
+    from screwdyn.casefile import load_case, run_case
+
+    term = _Terminal()
+    cfg = load_case(QUICK).with_values({"integrator.t_end": 3e-2, "integrator.dt": 1e-6})
+    with ProgressBar("simulate", stream=term, min_interval=0.0) as bar:
+        run_case(cfg, progress=bar)
+        bar(1.0)
+    text = term.getvalue()
+    assert bar.enabled and text.count("\r") >= 2
+    assert "100.0%" in text.rsplit("\r", 1)[-1]
+
+
+def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
+    # Oracle: SIGINT during a long run stops it promptly with exit status 130, and no
+    # results file (complete-looking or partial) and no temporary file are left.
+    import signal
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "screwdyn.cli", "run", str(QUICK), "--out",
+                             str(tmp_path), "--set", "integrator.t_end=20.0", "--set",
+                             "integrator.dt=1e-6"], env=CHILD_ENV, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not proc.stdout.readline().startswith("running"):  # the solve has started
+            assert time.monotonic() < deadline
+        time.sleep(0.5)
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+        assert time.monotonic() - t0 < 5.0
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []

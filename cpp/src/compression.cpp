@@ -1,0 +1,523 @@
+#include "screwdyn/compression.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "screwdyn/errors.hpp"
+#include "screwdyn/types.hpp"
+
+namespace screwdyn {
+
+namespace {
+
+constexpr int kGamma = 181;  // rays across the cusp sector
+constexpr int kRho = 64;     // slice phases over one male pitch
+
+std::vector<double> trapezoid_weights(const Profile& p) {
+  const int n = p.size();
+  const auto& t = p.theta();
+  std::vector<double> w(n);
+  for (int i = 0; i < n; ++i) {
+    const double tm = i > 0 ? t[i - 1] : t[n - 1] - p.pitch();
+    const double tp = i < n - 1 ? t[i + 1] : t[0] + p.pitch();
+    w[i] = 0.5 * (tp - tm);
+  }
+  return w;
+}
+
+int tip_index(const Profile& p) {
+  const int n = p.size();
+  const auto& r = p.radius();
+  const double rmax = p.max_radius(), tol = 1e-9 * rmax;
+  int imax = 0;
+  for (int i = 0; i < n; ++i)
+    if (r[i] > r[imax]) imax = i;
+  // extend the plateau around imax both ways (circularly) and take its middle
+  int lo = 0, hi = 0;
+  while (lo < n - 1 && r[((imax - lo - 1) % n + n) % n] >= rmax - tol) ++lo;
+  while (hi < n - 1 - lo && r[(imax + hi + 1) % n] >= rmax - tol) ++hi;
+  return ((imax + (hi - lo) / 2) % n + n) % n;
+}
+
+// Endpoint terms of the exact z-integrals along a helical line (section angle gamma(z),
+// d gamma/dz = kappa): [int s, int c, int z s, int z c, int 1, -]
+struct End {
+  double is, ic, izs, izc, iz;
+};
+inline End end_terms(double z, double s, double c, double kappa) {
+  const double ik = 1.0 / kappa;  // (callers in hot loops inline their own)
+  return End{-c * ik, s * ik, -z * c * ik + s * ik * ik, z * s * ik + c * ik * ik, z};
+}
+
+inline void add_segment(double* out, double pw, double R, double Rp, double kappa, const End& a,
+                        const End& b) {
+  const double S1 = b.is - a.is, C1 = b.ic - a.ic, Zs = b.izs - a.izs, Zc = b.izc - a.izc,
+               Z0 = b.iz - a.iz;
+  out[0] += -pw * (Rp * S1 + R * C1);
+  out[1] += -pw * (R * S1 - Rp * C1);
+  out[2] += -pw * kappa * R * Rp * Z0;
+  out[3] += -pw * (kappa * R * R * Rp * S1 - (R * Zs - Rp * Zc));
+  out[4] += -pw * ((Rp * Zs + R * Zc) - kappa * R * R * Rp * C1);
+  out[5] += pw * R * Rp * Z0;
+}
+
+// Composite trapezoid (eqs 16-17) along z for one segment.
+inline void add_segment_trap(double* out, double pw, double R, double Rp, double kappa,
+                             double ga, double za, double zb, int m) {
+  const double h = (zb - za) / m;
+  for (int k = 0; k <= m; ++k) {
+    const double z = za + k * h, g = ga + kappa * (z - za);
+    const double s = std::sin(g), c = std::cos(g);
+    const double wk = (k == 0 || k == m ? 0.5 : 1.0) * h * pw;
+    out[0] += -wk * (Rp * s + R * c);
+    out[1] += -wk * (R * s - Rp * c);
+    out[2] += -wk * kappa * R * Rp;
+    out[3] += -wk * (kappa * R * R * Rp * s - z * (R * s - Rp * c));
+    out[4] += -wk * (z * (Rp * s + R * c) - kappa * R * R * Rp * c);
+    out[5] += wk * R * Rp;
+  }
+}
+
+}  // namespace
+
+Compressor::Compressor(SealLine seal, double length, double wrap, double spc, double dpo,
+                       double ps, double pd, double n, double step)
+    : seal_(std::move(seal)), L_(length), tau_(wrap), spc_(spc), dpo_(dpo), ps_(ps), pd_(pd),
+      n_(n), step_(step) {
+  require_positive("length", L_);
+  require_positive("wrap_angle", tau_);
+  require_finite("suction_close", spc_);
+  require_finite("discharge_open", dpo_);
+  require_positive("p_suction", ps_);
+  require_positive("p_discharge", pd_);
+  require_positive("polytropic_index", n_);
+  require_positive("angle_step", step_);
+  if (step_ > 0.1 || step_ < 1e-5)
+    throw InvalidArgument("angle_step must be between 1e-5 and 0.1 rad, got " + detail::fmt(step_));
+  const auto& g = seal_.geometry();
+  const double ratio = g.ratio();
+  if (!(tau_ < 2 * kPi) || !(tau_ * ratio < 2 * kPi))
+    throw InvalidArgument("wrap_angle must be below 2*pi for both rotors (male wrap " +
+                          detail::fmt(tau_) + " rad, female " + detail::fmt(tau_ * ratio) + " rad)");
+  build_side(male_, true);
+  build_side(female_, false);
+  female_.offset = male_.psi_end - female_.psi_end;
+  build_columns(male_, true, cum_m_);
+  build_columns(female_, false, cum_f_);
+
+  psi_lo_ = std::min(0.0, female_.offset);
+  psi_hi_ = male_.psi_end;
+  if (!(spc_ > psi_lo_ && spc_ < dpo_ && dpo_ < psi_hi_))
+    throw InvalidArgument("port angles must satisfy " + detail::fmt(psi_lo_) +
+                          " < suction_close < discharge_open < " + detail::fmt(psi_hi_) +
+                          " rad (the chamber's life in this geometry), got suction_close = " +
+                          detail::fmt(spc_) + ", discharge_open = " + detail::fmt(dpo_));
+  const int m = static_cast<int>(std::ceil((psi_hi_ - psi_lo_) / step_));
+  for (int k = 0; k <= m; ++k) psi_.push_back(psi_lo_ + (psi_hi_ - psi_lo_) * k / m);
+  psi_.push_back(spc_);
+  psi_.push_back(dpo_);
+  std::sort(psi_.begin(), psi_.end());
+  psi_.erase(std::unique(psi_.begin(), psi_.end(),
+                         [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+             psi_.end());
+  for (double p : psi_) {
+    const double a = side_volume(male_, cum_m_, p);
+    const double b = side_volume(female_, cum_f_, p - female_.offset);
+    vm_.push_back(a), vf_.push_back(b), vol_.push_back(a + b);
+  }
+  v_spc_ = volume_at(spc_);
+  v_dpo_ = volume_at(dpo_);
+  if (!(v_spc_ > 0) || !(v_dpo_ > 0))
+    throw InvalidArgument("the chamber volume must be positive at the port angles, got V(" +
+                          detail::fmt(spc_) + ") = " + detail::fmt(v_spc_) + " m^3, V(" +
+                          detail::fmt(dpo_) + ") = " + detail::fmt(v_dpo_) + " m^3");
+  p_dpo_ = ps_ * std::pow(v_spc_ / v_dpo_, n_);
+  for (size_t k = 0; k < psi_.size(); ++k) {
+    const double p = psi_[k];
+    if (p <= spc_) pres_.push_back(ps_);
+    else if (p >= dpo_) pres_.push_back(pd_);
+    else {
+      if (!(vol_[k] > 0))
+        throw InvalidArgument("chamber volume vanishes during compression at psi = " +
+                              detail::fmt(p) + " rad");
+      pres_.push_back(ps_ * std::pow(v_spc_ / vol_[k], n_));
+    }
+  }
+}
+
+void Compressor::build_side(ChamberSide& s, bool is_male) {
+  const Profile& p = is_male ? seal_.male() : seal_.female();
+  const auto& raw = is_male ? seal_.male_angle() : seal_.female_angle();
+  const auto& g = seal_.geometry();
+  const double ratio = g.ratio();
+  const int n = p.size();
+  s.lobes = p.lobes();
+  s.period = is_male ? 2 * kPi : 2 * kPi / ratio;
+  s.shift = (is_male ? -1.0 : 1.0) * 2 * kPi / g.male_lobes;
+  s.kappa = (is_male ? 1.0 : -ratio) * tau_ / L_;
+  s.rate = is_male ? 1.0 : -ratio;
+  s.theta = p.theta();
+  s.radius = p.radius();
+  s.weight = trapezoid_weights(p);
+  s.tip = tip_index(p);
+  s.bore_radius = p.max_radius();
+  s.groove_area = (kPi * s.bore_radius * s.bore_radius - p.area_polar()) / p.lobes();
+  const double P = s.period;
+  // groove order from the tip: k -> table point (tip + k) % n of copy (tip + k) / n
+  std::vector<double> gs(n, std::nan(""));
+  std::vector<char> ok(n, 0);
+  double prev = std::nan("");
+  for (int k = 0; k < n; ++k) {
+    const int i = (s.tip + k) % n, c = (s.tip + k) / n;
+    if (!std::isfinite(raw[i])) continue;
+    double v = raw[i] + c * s.shift;
+    if (std::isfinite(prev)) v += P * std::round((prev - v) / P);
+    gs[k] = prev = v;
+    ok[k] = 1;
+  }
+  int nok = 0;
+  double smin = std::numeric_limits<double>::infinity(), smax = -smin;
+  for (int k = 0; k < n; ++k)
+    if (ok[k]) ++nok, smin = std::min(smin, gs[k]), smax = std::max(smax, gs[k]);
+  if (nok < 2)
+    throw InvalidArgument(std::string("the seal line touches fewer than 2 points of the ") +
+                          (is_male ? "male" : "female") + " profile: no chambers can be formed");
+  // unsealed points: seal angle interpolated between sealed neighbours (chamber assignment)
+  for (int k = 0; k < n; ++k) {
+    if (ok[k]) continue;
+    int a = k - 1, b = k + 1;
+    while (a >= 0 && !ok[a]) --a;
+    while (b < n && !ok[b]) ++b;
+    if (a < 0) gs[k] = gs[b];
+    else if (b >= n) gs[k] = gs[a];
+    else gs[k] = gs[a] + (gs[b] - gs[a]) * (k - a) / double(b - a);
+  }
+  s.psi_end = smax - smin + tau_ + P;
+  s.sigma.assign(n, 0.0);
+  s.sigma_min.assign(n, 0.0);
+  s.sealed.assign(n, 0);
+  auto& gth = is_male ? gth_m_ : gth_f_;
+  auto& gsg = is_male ? gsig_m_ : gsig_f_;
+  auto& gsl = is_male ? gseal_m_ : gseal_f_;
+  auto& gw = is_male ? gw_m_ : gw_f_;
+  gth.resize(n), gsg.resize(n), gsl.resize(n), gw.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int i = (s.tip + k) % n, c = (s.tip + k) / n;
+    s.sigma[i] = gs[k] - c * s.shift;
+    s.sigma_min[i] = smin - c * s.shift;
+    s.sealed[i] = ok[k];
+    gth[k] = p.theta()[i] + c * p.pitch();
+    gsg[k] = gs[k];
+    gsl[k] = ok[k];
+    gw[k] = s.weight[i];
+  }
+  (is_male ? smin_m_ : smin_f_) = smin;
+}
+
+void Compressor::build_columns(ChamberSide& s, bool is_male,
+                               std::vector<std::vector<double>>& cum) {
+  const auto& g = seal_.geometry();
+  const Profile& pm = seal_.male();
+  const Profile& pf = seal_.female();
+  const double A = g.center_distance, ratio = g.ratio();
+  const double Rmo = pm.max_radius(), Rfo = pf.max_radius();
+  const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
+  if (!(xc > 0 && xc < A && xc < Rmo && A - xc < Rfo))
+    throw InvalidArgument("the bores of radii " + detail::fmt(Rmo) + " and " + detail::fmt(Rfo) +
+                          " m at centre distance " + detail::fmt(A) +
+                          " m do not form a twin-bore housing");
+  const double gc = is_male ? std::acos(xc / Rmo) : std::acos((A - xc) / Rfo);
+  const double pitch = 2 * kPi / g.male_lobes;
+  // r_out over (ray angle across the cusp sector, slice phase over one male pitch)
+  std::vector<double> G(kGamma * kRho);
+  for (int a = 0; a < kGamma; ++a) {
+    const double u = -gc + 2 * gc * a / (kGamma - 1);
+    for (int b = 0; b < kRho; ++b) {
+      const double rho = pitch * b / kRho;
+      double r;
+      if (is_male) {
+        const double ux = std::cos(u), uy = std::sin(u);
+        const double lim = std::min(Rmo, xc / ux);
+        r = ray_entry(pf, A, 0.0, -ratio * rho, 0.0, 0.0, ux, uy, 0.5 * pm.min_radius(), lim);
+      } else {
+        const double ux = std::cos(kPi + u), uy = std::sin(kPi + u);
+        const double lim = std::min(Rfo, (xc - A) / ux);
+        r = ray_entry(pm, 0.0, 0.0, rho, A, 0.0, ux, uy, 0.5 * pf.min_radius(), lim);
+      }
+      G[a * kRho + b] = r;
+    }
+  }
+  const double Ro = is_male ? Rmo : Rfo;
+  auto rout = [&](double th, double rho) {
+    double u = is_male ? std::remainder(th + rho, 2 * kPi)
+                       : std::remainder(th - ratio * rho - kPi, 2 * kPi);
+    if (!(std::abs(u) < gc)) return Ro;
+    double ph = std::fmod(rho, pitch);
+    if (ph < 0) ph += pitch;
+    const double fa = (u + gc) / (2 * gc) * (kGamma - 1), fb = ph / pitch * kRho;
+    int ia = std::min(kGamma - 2, static_cast<int>(fa));
+    int ib = static_cast<int>(fb);
+    const double ta = fa - ia, tb = fb - ib;
+    ib %= kRho;
+    const int ib1 = (ib + 1) % kRho;
+    const double v00 = G[ia * kRho + ib], v01 = G[ia * kRho + ib1];
+    const double v10 = G[(ia + 1) * kRho + ib], v11 = G[(ia + 1) * kRho + ib1];
+    return (1 - ta) * ((1 - tb) * v00 + tb * v01) + ta * ((1 - tb) * v10 + tb * v11);
+  };
+  const auto& gth = is_male ? gth_m_ : gth_f_;
+  const int n = static_cast<int>(gth.size());
+  const double P = s.period;
+  ncol_ = static_cast<int>(std::ceil(2 * kPi / step_));
+  const int M = static_cast<int>(std::ceil(ncol_ * P / (2 * kPi)));
+  cum.assign(n, std::vector<double>(M + 1, 0.0));
+  const double h = P / M;
+  // groove-ordered radii
+  const Profile& own = is_male ? pm : pf;
+  for (int k = 0; k < n; ++k) {
+    const double th = gth[k], R = own.radius_at(th);
+    auto col = [&](double rho) {
+      const double r = std::max(rout(th, rho), R);
+      return 0.5 * (r * r - R * R);
+    };
+    auto& c = cum[k];
+    double prev = col(0.0);
+    for (int j = 1; j <= M; ++j) {
+      const double v = col(j * h);
+      c[j] = c[j - 1] + 0.5 * h * (prev + v);
+      prev = v;
+    }
+  }
+}
+
+double Compressor::side_volume(const ChamberSide& s, const std::vector<std::vector<double>>& cum,
+                               double psi_own) const {
+  const bool is_male = &s == &male_;
+  const auto& gsg = is_male ? gsig_m_ : gsig_f_;
+  const auto& gsl = is_male ? gseal_m_ : gseal_f_;
+  const auto& gw = is_male ? gw_m_ : gw_f_;
+  const double smin = is_male ? smin_m_ : smin_f_;
+  const double P = s.period, tm = smin + psi_own;
+  const int n = static_cast<int>(gsg.size());
+  const int M = static_cast<int>(cum[0].size()) - 1;
+  const double h = P / M;
+  auto C = [&](const std::vector<double>& c, double rho) {
+    const double q = std::floor(rho / P);
+    const double r = (rho - q * P) / h;
+    int j = std::min(M - 1, static_cast<int>(r));
+    const double t = r - j;
+    return q * c[M] + c[j] + t * (c[j + 1] - c[j]);
+  };
+  double v = 0.0;
+  for (int k = 0; k < n; ++k) {
+    double a, b;
+    if (gsl[k]) {
+      a = std::max(gsg[k], tm - tau_);
+      b = std::min(gsg[k] + P, tm);
+    } else {
+      if (std::floor((tm - 0.5 * tau_ - gsg[k]) / P) != 0.0) continue;
+      a = tm - tau_, b = tm;
+    }
+    if (b > a) v += gw[k] * (C(cum[k], b) - C(cum[k], a));
+  }
+  return v * L_ / tau_;
+}
+
+double Compressor::volume_at(double psi) const {
+  if (!std::isfinite(psi)) throw InvalidArgument("psi must be finite, got " + detail::fmt(psi));
+  return side_volume(male_, cum_m_, psi) + side_volume(female_, cum_f_, psi - female_.offset);
+}
+
+double Compressor::pressure_at(double psi) const {
+  if (!(psi > spc_)) return ps_;
+  if (psi >= dpo_) return pd_;
+  // linear interpolation of the cycle grid (suction_close and discharge_open are nodes)
+  auto it = std::upper_bound(psi_.begin(), psi_.end(), psi);
+  const size_t j = std::min<size_t>(psi_.size() - 1, std::max<size_t>(1, it - psi_.begin()));
+  const double t = (psi - psi_[j - 1]) / (psi_[j] - psi_[j - 1]);
+  const double v = vol_[j - 1] + t * (vol_[j] - vol_[j - 1]);
+  return ps_ * std::pow(v_spc_ / v, n_);
+}
+
+double Compressor::displacement() const {
+  return seal_.geometry().male_lobes * (male_.groove_area + female_.groove_area) * L_;
+}
+
+double Compressor::builtin_volume_ratio() const { return v_spc_ / v_dpo_; }
+
+double Compressor::indicated_work() const {
+  // -closed integral of p dV over the cycle grid, per chamber, times N_m chambers per rev.
+  double w = 0.0;
+  for (size_t k = 0; k + 1 < psi_.size(); ++k) {
+    const double dv = vol_[k + 1] - vol_[k];
+    double pa = pres_[k], pb = pres_[k + 1];
+    if (std::abs(psi_[k] - dpo_) < 1e-12) pa = pd_;
+    if (std::abs(psi_[k + 1] - dpo_) < 1e-12) pb = p_dpo_;  // the jump sits at fixed volume
+    w -= 0.5 * (pa + pb) * dv;
+  }
+  // the chamber ends (and starts) at zero volume: close the loop at discharge pressure
+  w -= pd_ * (0.0 - vol_.back()) - ps_ * (vol_.front() - 0.0);
+  return w * seal_.geometry().male_lobes;
+}
+
+LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
+  if (n_angles < 2 || n_angles > 100000)
+    throw InvalidArgument("n_angles must be between 2 and 100000, got " + std::to_string(n_angles));
+  if (m < 0 || m > 10000)
+    throw InvalidArgument("z_intervals must be 0 (exact) or a positive number of intervals up to "
+                          "10000, got " + std::to_string(m));
+  const auto& g = seal_.geometry();
+  const double period = 2 * kPi / g.male_lobes;
+  LoadTable out;
+  out.angle.resize(n_angles);
+  out.male = LoadMatrix::Zero(n_angles, 6);
+  out.female = LoadMatrix::Zero(n_angles, 6);
+  // uniform pressure table over (spc, dpo) for O(1) look-up
+  const int np = 4 * static_cast<int>(psi_.size());
+  std::vector<double> ptab(np + 1);
+  const double hp = (dpo_ - spc_) / np;
+  for (int k = 0; k <= np; ++k) ptab[k] = pressure_at(spc_ + k * hp);
+  ptab[np] = p_dpo_;
+  auto pressure = [&](double psi) {
+    if (!(psi > spc_)) return ps_;
+    if (psi >= dpo_) return pd_;
+    const double r = (psi - spc_) / hp;
+    const int j = std::min(np - 1, static_cast<int>(r));
+    return ptab[j] + (r - j) * (ptab[j + 1] - ptab[j]);
+  };
+  for (int side = 0; side < 2; ++side) {
+    const ChamberSide& s = side == 0 ? male_ : female_;
+    const Profile& p = side == 0 ? seal_.male() : seal_.female();
+    const auto dr = p.dradius(d);
+    const int n = p.size(), N = s.lobes;
+    const double P = s.period, kap = s.kappa, rate = s.rate;
+    // Per (copy, point): section angle at z = 0 for male angle 0, and the crossing angle
+    // (fixed frame), the same for every lobe copy.  Angles then advance by rotation.
+    const size_t tot = static_cast<size_t>(N) * n;
+    std::vector<double> s0(tot), c0(tot), sx(n), cx(n), sg(tot), smn(tot);
+    for (int i = 0; i < n; ++i) {
+      const double a = p.theta()[i] + rate * s.sigma[i];
+      sx[i] = std::sin(a), cx[i] = std::cos(a);
+    }
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < n; ++i) {
+        const size_t q = static_cast<size_t>(j) * n + i;
+        const double th = p.theta()[i] + j * p.pitch();
+        s0[q] = std::sin(th), c0[q] = std::cos(th);
+        sg[q] = s.sigma[i] + j * s.shift;
+        smn[q] = s.sigma_min[i] + j * s.shift;
+      }
+    const double sL = std::sin(-kap * L_), cL = std::cos(-kap * L_);
+    const double ik = 1.0 / kap, iP = 1.0 / P, Lt = L_ / tau_;
+    LoadMatrix& res = side == 0 ? out.male : out.female;
+    for (int ia = 0; ia < n_angles; ++ia) {
+      const double tm = period * ia / (n_angles - 1);
+      out.angle[ia] = tm;
+      const double st = std::sin(rate * tm), ct = std::cos(rate * tm);
+      double acc[6] = {0, 0, 0, 0, 0, 0};
+      for (size_t q = 0, i = 0; q < tot; ++q, i = (i + 1 == static_cast<size_t>(n) ? 0 : i + 1)) {
+        const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+        const double sig = sg[q], smin = smn[q];
+        // section angle at z = 0 and at z = -L
+        const double sa0 = s0[q] * ct + c0[q] * st, ca0 = c0[q] * ct - s0[q] * st;
+        const double sal = sa0 * cL + ca0 * sL, cal = ca0 * cL - sa0 * sL;
+        double ks, zs = 0.0;
+        bool cross = false;
+        if (s.sealed[i]) {
+          ks = std::floor((tm - sig) * iP);
+          const double rs = sig + ks * P;
+          if (rs >= tm - tau_) cross = true, zs = (rs - tm) * Lt;
+        } else {
+          ks = std::floor((tm - 0.5 * tau_ - sig) * iP);
+        }
+        const double pn = pressure(tm - smin - ks * P + s.offset);
+        if (m == 0) {
+          const End e0{-ca0 * ik, sa0 * ik, sa0 * ik * ik, ca0 * ik * ik, 0.0};
+          const End el{-cal * ik, sal * ik, L_ * cal * ik + sal * ik * ik,
+                       -L_ * sal * ik + cal * ik * ik, -L_};
+          if (cross) {
+            const double po = pressure(tm - smin - (ks - 1) * P + s.offset);
+            const End ez = end_terms(zs, sx[i], cx[i], kap);
+            add_segment(acc, pn * w, R, Rp, kap, ez, e0);
+            add_segment(acc, po * w, R, Rp, kap, el, ez);
+          } else {
+            add_segment(acc, pn * w, R, Rp, kap, el, e0);
+          }
+        } else {
+          const double gl = std::atan2(sal, cal);
+          if (cross) {
+            const double po = pressure(tm - smin - (ks - 1) * P + s.offset);
+            add_segment_trap(acc, pn * w, R, Rp, kap, gl + kap * (zs + L_), zs, 0.0, m);
+            add_segment_trap(acc, po * w, R, Rp, kap, gl, -L_, zs, m);
+          } else {
+            add_segment_trap(acc, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
+          }
+        }
+      }
+      for (int c = 0; c < 6; ++c) res(ia, c) = acc[c];
+    }
+  }
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> helical_patch_loads(const Profile& p, const std::vector<double>& zlo,
+                                                const std::vector<double>& zhi,
+                                                const std::vector<double>& pr, double kappa,
+                                                double rot0, Derivative d, int m) {
+  const int n = p.size(), N = p.lobes();
+  const size_t tot = static_cast<size_t>(n) * N;
+  if (zlo.size() != tot || zhi.size() != tot || pr.size() != tot)
+    throw InvalidArgument("z_lo, z_hi and pressure must each have lobes*points = " +
+                          std::to_string(tot) + " values, got " + std::to_string(zlo.size()) +
+                          ", " + std::to_string(zhi.size()) + ", " + std::to_string(pr.size()));
+  require_finite("helix_rate", kappa);
+  if (kappa == 0.0) throw InvalidArgument("helix_rate must be non-zero, got 0");
+  require_finite("rotation", rot0);
+  if (m < 0) throw InvalidArgument("z_intervals must be >= 0, got " + std::to_string(m));
+  const auto dr = p.dradius(d);
+  const auto w = trapezoid_weights(p);
+  double acc[6] = {0, 0, 0, 0, 0, 0};
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < n; ++i) {
+      const size_t q = static_cast<size_t>(j) * n + i;
+      if (!std::isfinite(zlo[q]) || !std::isfinite(zhi[q]) || !std::isfinite(pr[q]))
+        throw InvalidArgument("z_lo, z_hi and pressure must be finite (index " +
+                              std::to_string(q) + ")");
+      if (!(zhi[q] >= zlo[q]))
+        throw InvalidArgument("z_hi[" + std::to_string(q) + "] must be >= z_lo");
+      const double th = p.theta()[i] + j * p.pitch() + rot0;
+      const double ga = th + kappa * zlo[q], gb = th + kappa * zhi[q];
+      const double R = p.radius()[i], Rp = dr[i];
+      if (m == 0) {
+        add_segment(acc, pr[q] * w[i], R, Rp, kappa, end_terms(zlo[q], std::sin(ga), std::cos(ga), kappa),
+                    end_terms(zhi[q], std::sin(gb), std::cos(gb), kappa));
+      } else if (zhi[q] > zlo[q]) {
+        add_segment_trap(acc, pr[q] * w[i], R, Rp, kappa, ga, zlo[q], zhi[q], m);
+      }
+    }
+  Eigen::Matrix<double, 6, 1> out;
+  for (int c = 0; c < 6; ++c) out[c] = acc[c];
+  return out;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 5, Eigen::RowMajor> simple_support_reactions(
+    const LoadMatrix& f, double zs, double zd) {
+  require_finite("z_suction", zs);
+  require_finite("z_discharge", zd);
+  if (!(std::abs(zs - zd) > 0))
+    throw InvalidArgument("z_suction and z_discharge must differ, both are " + detail::fmt(zs));
+  Eigen::Matrix<double, Eigen::Dynamic, 5, Eigen::RowMajor> r(f.rows(), 5);
+  for (Eigen::Index k = 0; k < f.rows(); ++k) {
+    const double Fx = f(k, 0), Fy = f(k, 1), Fz = f(k, 2), Mx = f(k, 3), My = f(k, 4);
+    // sum of forces and of moments about the suction-plane centre vanish:
+    //   Fx + Rsx + Rdx = 0,  My + zs Rsx + zd Rdx = 0
+    //   Fy + Rsy + Rdy = 0,  Mx - zs Rsy - zd Rdy = 0,  Fz + Rdz = 0
+    const double rsx = (-My + zd * Fx) / (zs - zd);
+    const double rsy = (Mx + zd * Fy) / (zs - zd);
+    r(k, 0) = rsx, r(k, 1) = rsy, r(k, 2) = -Fx - rsx, r(k, 3) = -Fy - rsy, r(k, 4) = -Fz;
+  }
+  return r;
+}
+
+}  // namespace screwdyn

@@ -69,12 +69,21 @@ void bind_geometry(py::module_& m) {
                        int lobes) { return Profile(as_vec(t, "theta"), as_vec(r, "radius"), lobes); }),
            py::arg("theta"), py::arg("radius"), py::arg("lobes"))
       .def_static(
+          "from_polar",
+          [](const py::array_t<double, py::array::c_style | py::array::forcecast>& t,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& r,
+             int lobes) { return Profile(as_vec(t, "theta"), as_vec(r, "radius"), lobes); },
+          py::arg("theta"), py::arg("radius"), py::arg("lobes") = 6,
+          "One lobe tabulated in polar coordinates: theta (rad, strictly increasing, spanning\n"
+          "less than 2*pi/lobes) and radius (m, positive), unevenly spaced allowed.")
+      .def_static(
           "from_cartesian",
           [](const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
              const py::array_t<double, py::array::c_style | py::array::forcecast>& y, int lobes) {
             return Profile::from_cartesian(as_vec(x, "x"), as_vec(y, "y"), lobes);
           },
-          py::arg("x"), py::arg("y"), py::arg("lobes"))
+          py::arg("x"), py::arg("y"), py::arg("lobes"),
+          "One lobe as counter-clockwise Cartesian points (m); must be single-valued in polar form.")
       .def_property_readonly("theta", [](const Profile& p) { return to_array(p.theta()); })
       .def_property_readonly("radius", [](const Profile& p) { return to_array(p.radius()); })
       .def_property_readonly("lobes", &Profile::lobes)
@@ -85,7 +94,9 @@ void bind_geometry(py::module_& m) {
       .def(
           "dradius",
           [](const Profile& p, const std::string& d) { return to_array(p.dradius(parse_derivative(d))); },
-          py::arg("derivative") = "central")
+          py::arg("derivative") = "central",
+          "dR/dtheta at the table points (m/rad): 'central' is the paper's eq (14) with the\n"
+          "periodic wrap, 'forward' the forward difference of Adams and Soedel.")
       .def(
           "radius_at",
           [](const Profile& p, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
@@ -170,13 +181,13 @@ void bind_geometry(py::module_& m) {
 
   py::class_<Compressor>(m, "CompressorModel", "Chambers, cycle and compression loads (engine).")
       .def(py::init([](const SealLine& seal, double L, double tau, double spc, double dpo, double ps,
-                       double pd, double n, double step) {
+                       double pd, double n, double step, bool interp) {
              py::gil_scoped_release rel;
-             return new Compressor(seal, L, tau, spc, dpo, ps, pd, n, step);
+             return new Compressor(seal, L, tau, spc, dpo, ps, pd, n, step, interp);
            }),
            py::arg("seal"), py::arg("length"), py::arg("wrap_angle"), py::arg("suction_close"),
            py::arg("discharge_open"), py::arg("p_suction"), py::arg("p_discharge"),
-           py::arg("polytropic_index"), py::arg("angle_step"))
+           py::arg("polytropic_index"), py::arg("angle_step"), py::arg("interpolate_unsealed") = true)
       .def_property_readonly("cycle_angle", [](const Compressor& c) { return to_array(c.cycle_angle()); })
       .def_property_readonly("volume", [](const Compressor& c) { return to_array(c.volume()); })
       .def_property_readonly("male_volume", [](const Compressor& c) { return to_array(c.male_volume()); })

@@ -1,5 +1,320 @@
-"""Compressor: chambers, volume and pressure over the cycle, compression loads."""
+"""Compressor: chambers, volume and pressure over the cycle, compression loads.
+
+Conventions (docs/geometry.md, docs/loads.md):
+
+* the male rotor turns positively about +z, z pointing from the discharge plane to the suction
+  plane, each rotor body in z in [-L, 0]; the male is right-handed, the female left-handed, so
+  the chambers travel from suction to discharge;
+* the chamber cycle angle psi (rad of male rotation) is 0 when the chamber's male groove first
+  opens at the suction plane; ``suction_close`` and ``discharge_open`` are in this angle;
+* loads ``[Fx, Fy, Fz, Mx, My, Mz]`` are those the gas applies to each rotor, about that rotor's
+  suction-plane centre, over one period 0..2*pi/N_m of male angle (both ends included).
+"""
 
 from __future__ import annotations
 
-__all__: list[str] = []
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from .geometry import Profile, SealLine
+
+__all__ = ["BearingReactions", "CompressionLoads", "Compressor"]
+
+
+def _ro(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class BearingReactions:
+    """Forces the ideal simple supports apply to each rotor (N), and the gas torque (N m).
+
+    Attributes
+    ----------
+    angle : (n,) male angle, rad.
+    male_suction, female_suction : (n, 2) ``[Rx, Ry]`` of the suction-end bearing.
+    male_discharge, female_discharge : (n, 3) ``[Rx, Ry, Rz]`` of the discharge-end bearing,
+        which carries the axial load.
+    male_torque, female_torque : (n,) moment of the gas load about each rotor axis, ``Mz``
+        about +z (the drive must supply ``-Mz``).
+    z_male, z_female : (z_suction, z_discharge) support positions in the suction-plane frame, m.
+    """
+
+    angle: np.ndarray
+    male_suction: np.ndarray
+    male_discharge: np.ndarray
+    female_suction: np.ndarray
+    female_discharge: np.ndarray
+    male_torque: np.ndarray
+    female_torque: np.ndarray
+    z_male: tuple[float, float]
+    z_female: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class CompressionLoads:
+    """Compression loads on both rotors over one period of male angle.
+
+    Attributes
+    ----------
+    angle : (n,) male angle, rad, 0..2*pi/N_m with both ends.
+    male, female : (n, 6) ``[Fx, Fy, Fz, Mx, My, Mz]`` in N and N m about each rotor's
+        suction-plane centre (same axis directions for both rotors).
+    derivative : "central" (eq 14) or "forward".
+    z_intervals : 0 for exact integration along the helix, else the m of eqs (16)-(17).
+    """
+
+    angle: np.ndarray
+    male: np.ndarray
+    female: np.ndarray
+    derivative: str = "central"
+    z_intervals: int = 0
+
+    def bearing_reactions(
+        self,
+        z_suction: float = 31.5e-3,
+        z_discharge: float = -120.0e-3,
+        female_z_suction: float | None = None,
+        female_z_discharge: float | None = None,
+    ) -> BearingReactions:
+        """Simple-support reactions at the suction and discharge bearings (paper Fig. 5).
+
+        Parameters
+        ----------
+        z_suction, z_discharge : float
+            Male support positions in the suction-plane frame, m.  Defaults from the paper's
+            Table 2: 79.5 mm and 72 mm either side of the CG at mid-length of the 96 mm rotor.
+        female_z_suction, female_z_discharge : float, optional
+            Female support positions, m (the paper gives none: the male's by default).
+        """
+        zfs = z_suction if female_z_suction is None else female_z_suction
+        zfd = z_discharge if female_z_discharge is None else female_z_discharge
+        rm = np.asarray(_core.simple_support_reactions(self.male, float(z_suction),
+                                                       float(z_discharge)))
+        rf = np.asarray(_core.simple_support_reactions(self.female, float(zfs), float(zfd)))
+        return BearingReactions(
+            angle=self.angle,
+            male_suction=_ro(rm[:, 0:2]),
+            male_discharge=_ro(rm[:, 2:5]),
+            female_suction=_ro(rf[:, 0:2]),
+            female_discharge=_ro(rf[:, 2:5]),
+            male_torque=_ro(self.male[:, 5]),
+            female_torque=_ro(self.female[:, 5]),
+            z_male=(float(z_suction), float(z_discharge)),
+            z_female=(float(zfs), float(zfd)),
+        )
+
+    def to_periodic_load(self, rotor: str = "male", speed: float = 2 * np.pi * 60) -> Any:
+        """The loads of one rotor as ``screwdyn.PeriodicLoad`` (from the dynamics module).
+
+        Parameters
+        ----------
+        rotor : "male" or "female".
+        speed : float
+            Male rotor speed, rad/s (default 3600 rpm).  The table is over male angle.
+        """
+        if rotor not in ("male", "female"):
+            raise ValueError(f"rotor must be 'male' or 'female', got {rotor!r}")
+        if not (np.isfinite(speed) and speed > 0):
+            raise ValueError(f"speed must be positive and finite, got {speed!r}")
+        import screwdyn
+
+        if not hasattr(screwdyn, "PeriodicLoad"):
+            raise RuntimeError("screwdyn.PeriodicLoad is not available in this build "
+                               "(it comes with the dynamics module)")
+        table = self.male if rotor == "male" else self.female
+        return screwdyn.PeriodicLoad(self.angle, np.ascontiguousarray(table[:, :5]), speed)
+
+    def plot(self, ax: Any = None) -> Any:
+        """Plot the male forces and both torques against male angle (paper Fig. 4)."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots()
+        deg = np.degrees(self.angle)
+        for k, name in enumerate(("Fx", "Fy", "Fz")):
+            ax.plot(deg, self.male[:, k], label=f"male {name}")
+        ax.set_xlabel("male angle (deg)")
+        ax.set_ylabel("N")
+        ax.legend()
+        return ax
+
+    def __repr__(self) -> str:
+        return (f"CompressionLoads(n_angles={self.angle.size}, derivative={self.derivative!r}, "
+                f"male Fx in [{self.male[:, 0].min():.4g}, {self.male[:, 0].max():.4g}] N)")
+
+
+@dataclass(frozen=True, eq=False)
+class Compressor:
+    """A twin-screw compressor: rotor pair, housing of two intersecting bores, ports, gas.
+
+    Parameters
+    ----------
+    male, female : Profile
+        Rotor profiles in the meshing position of male angle 0.
+    center_distance : float
+        Axis distance A, m.
+    length : float
+        Rotor length L, m.
+    wrap_angle : float
+        Male wrap angle tau_m, rad (female wrap tau_m*N_m/N_f); below 2*pi.
+    suction_close, discharge_open : float
+        Port timing in chamber cycle angle psi (rad of male rotation from the moment the
+        chamber's male groove opens at the suction plane).
+    p_suction, p_discharge : float
+        Pa.
+    polytropic_index : float
+        n of p V^n = const during compression.
+    seal : SealLine, optional
+        Tabulated seal line; default: from the meshing condition.
+    angle_step : float
+        Resolution of the cycle curves, rad (default 0.5 deg).
+    unsealed : str
+        Helical lines of points that never touch the other rotor (NaN seal angle, e.g. the
+        blow-hole region): ``"interpolate"`` (default) splits them at the seal angle
+        interpolated from the neighbours, consistent with the volume; ``"end-planes"`` is the
+        paper's rule, the whole line belongs to the chamber holding its mid-length point.
+
+    The housing bores are the rotors' outer circles.  Instances are immutable; use
+    :meth:`replace` for variants.
+    """
+
+    male: Profile
+    female: Profile
+    center_distance: float
+    length: float
+    wrap_angle: float
+    suction_close: float
+    discharge_open: float
+    p_suction: float
+    p_discharge: float
+    polytropic_index: float = 1.4
+    seal: SealLine | None = None
+    angle_step: float = float(np.radians(0.5))
+    unsealed: str = "interpolate"
+    _model: Any = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("center_distance", "length", "wrap_angle", "suction_close",
+                     "discharge_open", "p_suction", "p_discharge", "polytropic_index",
+                     "angle_step"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+                raise TypeError(f"{name} must be a number, got {type(v).__name__}")
+            object.__setattr__(self, name, float(v))
+        if self.unsealed not in ("interpolate", "end-planes"):
+            raise ValueError(
+                f"unsealed must be 'interpolate' or 'end-planes', got {self.unsealed!r}"
+            )
+        if not isinstance(self.male, Profile) or not isinstance(self.female, Profile):
+            raise TypeError("male and female must be screwdyn.Profile objects")
+        seal = self.seal
+        if seal is None:
+            seal = SealLine.from_meshing(self.male, self.female, self.center_distance, -1.0)
+        elif not isinstance(seal, SealLine):
+            raise TypeError(f"seal must be a SealLine or None, got {type(seal).__name__}")
+        model = _core.CompressorModel(seal, self.length, self.wrap_angle, self.suction_close,
+                                      self.discharge_open, self.p_suction, self.p_discharge,
+                                      self.polytropic_index, self.angle_step,
+                                      self.unsealed == "interpolate")
+        object.__setattr__(self, "_model", model)
+        object.__setattr__(self, "_seal", seal)
+
+    def replace(self, **changes: Any) -> Compressor:
+        """A new Compressor with some fields changed (the seal is recomputed if rotors change)."""
+        rotors = ("male", "female", "center_distance")
+        if any(k in changes for k in rotors) and "seal" not in changes:
+            changes["seal"] = None
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def seal_line(self) -> SealLine:
+        """The seal line in use (given or from the meshing condition)."""
+        return self._seal  # type: ignore[attr-defined]
+
+    def volume_curve(self) -> tuple[np.ndarray, np.ndarray]:
+        """(psi, V): chamber volume over its whole cycle; psi in rad of male angle, V in m^3."""
+        return _ro(self._model.cycle_angle), _ro(self._model.volume)
+
+    def volume_parts(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(psi, V_male_groove_part, V_female_groove_part), m^3."""
+        m = self._model
+        return _ro(m.cycle_angle), _ro(m.male_volume), _ro(m.female_volume)
+
+    def pressure_curve(self) -> tuple[np.ndarray, np.ndarray]:
+        """(psi, p): chamber pressure in Pa on the volume curve's angles.
+
+        Suction pressure up to ``suction_close``; p V^n = const until ``discharge_open``;
+        discharge pressure after (under- or over-compression equalises at the port opening).
+        """
+        return _ro(self._model.cycle_angle), _ro(self._model.pressure)
+
+    def pv_diagram(self) -> tuple[np.ndarray, np.ndarray]:
+        """(V, p) of the indicator diagram, m^3 and Pa."""
+        return _ro(self._model.volume), _ro(self._model.pressure)
+
+    def volume_at(self, psi: float) -> float:
+        """Chamber volume at cycle angle psi (rad), m^3, evaluated directly."""
+        return float(self._model.volume_at(float(psi)))
+
+    @property
+    def builtin_volume_ratio(self) -> float:
+        """V(suction_close) / V(discharge_open)."""
+        return float(self._model.builtin_volume_ratio)
+
+    @property
+    def displacement(self) -> float:
+        """Theoretical displacement per male revolution, N_m (A_male + A_female) L, m^3."""
+        return float(self._model.displacement)
+
+    @property
+    def groove_areas(self) -> tuple[float, float]:
+        """Cross-section areas of one male and one female groove inside the bores, m^2."""
+        return float(self._model.male_groove_area), float(self._model.female_groove_area)
+
+    @property
+    def indicated_work(self) -> float:
+        """Indicated work per male revolution, J (N_m chambers times the p-V loop area)."""
+        return float(self._model.indicated_work)
+
+    @property
+    def pressure_before_discharge(self) -> float:
+        """Chamber pressure just before the discharge port opens, Pa."""
+        return float(self._model.pressure_before_discharge)
+
+    def compression_loads(
+        self, n_angles: int = 181, derivative: str = "central", z_intervals: int = 0
+    ) -> CompressionLoads:
+        """Compression loads on both rotors by eqs (7)-(19) over 0..2*pi/N_m of male angle.
+
+        Parameters
+        ----------
+        n_angles : int
+            Number of male angles, both ends included.
+        derivative : str
+            "central" (eq 14, periodic wrap) or "forward" (Adams and Soedel).
+        z_intervals : int
+            0: exact integration along each helical line; m > 0: composite trapezoid with m
+            intervals (eqs 16-17).  In theta the trapezoid rules (16), (19) are always used.
+        """
+        angle, male, female = self._model.loads(int(n_angles), str(derivative), int(z_intervals))
+        return CompressionLoads(angle=_ro(angle), male=_ro(male), female=_ro(female),
+                                derivative=str(derivative), z_intervals=int(z_intervals))
+
+    def plot_cycle(self, ax: Any = None) -> Any:
+        """Plot the p-V diagram (matplotlib imported lazily)."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots()
+        v, p = self.pv_diagram()
+        ax.plot(v * 1e6, p / 1e3)
+        ax.set_xlabel("V (cm^3)")
+        ax.set_ylabel("p (kPa)")
+        return ax

@@ -83,9 +83,9 @@ inline void add_segment_trap(double* out, double pw, double R, double Rp, double
 }  // namespace
 
 Compressor::Compressor(SealLine seal, double length, double wrap, double spc, double dpo,
-                       double ps, double pd, double n, double step)
+                       double ps, double pd, double n, double step, bool interp)
     : seal_(std::move(seal)), L_(length), tau_(wrap), spc_(spc), dpo_(dpo), ps_(ps), pd_(pd),
-      n_(n), step_(step) {
+      n_(n), step_(step), interp_(interp) {
   require_positive("length", L_);
   require_positive("wrap_angle", tau_);
   require_finite("suction_close", spc_);
@@ -207,10 +207,10 @@ void Compressor::build_side(ChamberSide& s, bool is_male) {
     const int i = (s.tip + k) % n, c = (s.tip + k) / n;
     s.sigma[i] = gs[k] - c * s.shift;
     s.sigma_min[i] = smin - c * s.shift;
-    s.sealed[i] = ok[k];
+    s.sealed[i] = interp_ ? 1 : ok[k];
     gth[k] = p.theta()[i] + c * p.pitch();
     gsg[k] = gs[k];
-    gsl[k] = ok[k];
+    gsl[k] = interp_ ? 1 : ok[k];
     gw[k] = s.weight[i];
   }
   (is_male ? smin_m_ : smin_f_) = smin;

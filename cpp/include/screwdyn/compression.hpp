@@ -35,7 +35,7 @@ struct ChamberSide {  // per-rotor chamber bookkeeping (exposed for independent 
   double rate = 0.0;     // section angle per male angle at fixed z (1 or -Nm/Nf)
   std::vector<double> theta, radius, weight;  // one lobe table and trapezoid weights
   std::vector<double> sigma, sigma_min;       // seal angle and groove birth angle, copy 0
-  std::vector<char> sealed;
+  std::vector<char> sealed;  // 1: the line is split at sigma (sealed or interpolated)
   double groove_area = 0.0, bore_radius = 0.0;
 };
 
@@ -43,7 +43,12 @@ class Compressor {
  public:
   Compressor(SealLine seal, double length, double wrap_angle, double suction_close,
              double discharge_open, double p_suction, double p_discharge,
-             double polytropic_index, double angle_step = 0.5 * 3.14159265358979323846 / 180);
+             double polytropic_index, double angle_step = 0.5 * 3.14159265358979323846 / 180,
+             bool interpolate_unsealed = true);
+  // interpolate_unsealed: a helical line of a point that never touches the other rotor is
+  // split at the seal angle interpolated from its sealed neighbours (default, consistent with
+  // the volume); false: the paper's rule, the whole line from end plane to end plane belongs
+  // to the chamber that holds its mid-length point.
 
   const SealLine& seal() const { return seal_; }
   double length() const { return L_; }
@@ -79,6 +84,7 @@ class Compressor {
   SealLine seal_;
   double L_, tau_, spc_, dpo_, ps_, pd_, n_;
   double step_;
+  bool interp_ = true;
   ChamberSide male_, female_;
   // groove order (tip first) columns: cumulative integral of the column area over one period
   std::vector<std::vector<double>> cum_m_, cum_f_;

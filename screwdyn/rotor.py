@@ -348,7 +348,7 @@ class RotorSystem:
                  method: str = "average-acceleration", rtol: float = 1e-8, atol: float = 1e-12,
                  tol: float = 1e-3, *, tol_floor: float = 1e-15, max_iterations: int = 50,
                  record_every: int = 1, max_steps: int = 0, wall_time_limit: float = 0.0,
-                 max_deflection_ratio: float = 0.02,
+                 max_deflection_ratio: float = 0.02, max_order: int = 0,
                  initial_displacement: Sequence[float] | None = None,
                  initial_velocity: Sequence[float] | None = None,
                  progress: Callable[[float], Any] | None = None) -> Run:
@@ -376,6 +376,8 @@ class RotorSystem:
             Budgets (0: none); exceeding one raises SolverError with the partial run.
         max_deflection_ratio : float
             An element deflection beyond this fraction of its diameter is divergence.
+        max_order : int
+            CVODE's maximum order (0: its default, 5 for BDF and 12 for Adams).
         initial_displacement, initial_velocity : 5-vectors, optional
             Initial state (eq 45: zero by default).
         progress : callable, optional
@@ -396,7 +398,7 @@ class RotorSystem:
         v0 = np.zeros(5) if initial_velocity is None else _vec5(initial_velocity,
                                                                  "initial_velocity")
         for name, val in (("max_iterations", max_iterations), ("record_every", record_every),
-                          ("max_steps", max_steps)):
+                          ("max_steps", max_steps), ("max_order", max_order)):
             if isinstance(val, bool) or not isinstance(val, (int, np.integer)):
                 raise TypeError(f"{name} must be an integer, got {val!r}")
         out = self._core.simulate(
@@ -406,8 +408,8 @@ class RotorSystem:
             _scalar(tol_floor, "tol_floor", non_negative=True), int(max_iterations),
             int(record_every), int(max_steps),
             _scalar(wall_time_limit, "wall_time_limit", non_negative=True),
-            _scalar(max_deflection_ratio, "max_deflection_ratio", positive=True), q0, v0,
-            progress)
+            _scalar(max_deflection_ratio, "max_deflection_ratio", positive=True), int(max_order),
+            q0, v0, progress)
         run = Run(time=out["time"], displacement=out["displacement"], velocity=out["velocity"],
                   bearing_loads=out["bearing_loads"], stats=dict(out["stats"]),
                   support_positions=self.support_positions, support_names=self.names,

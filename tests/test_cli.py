@@ -22,10 +22,13 @@ QUICK = ROOT / "examples" / "quick.toml"
 SHORT = ["--set", "integrator.t_end=2e-3", "--set", "integrator.dt=1e-5"]
 # child processes import the same screwdyn as this process (installed or a developer build)
 CHILD_ENV = dict(os.environ, PYTHONPATH=str(Path(screwdyn.__file__).resolve().parents[1]))
+# -P: the child must not put its working directory (the source tree) first on sys.path
+CHILD_CLI = [sys.executable, *(["-P"] if sys.version_info >= (3, 11) else []), "-m",
+             "screwdyn.cli"]
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "screwdyn.cli", *args], capture_output=True,
+    return subprocess.run([*CHILD_CLI, *args], capture_output=True,
                           text=True, env=CHILD_ENV, timeout=120)
 
 
@@ -260,13 +263,17 @@ def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
     import signal
     import time
 
-    proc = subprocess.Popen([sys.executable, "-m", "screwdyn.cli", "run", str(QUICK), "--out",
+    proc = subprocess.Popen([*CHILD_CLI, "run", str(QUICK), "--out",
                              str(tmp_path), "--set", "integrator.t_end=20.0", "--set",
                              "integrator.dt=1e-6"], env=CHILD_ENV, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 60
-        while not proc.stdout.readline().startswith("running"):  # the solve has started
+        while True:  # wait until the solve has started
+            line = proc.stdout.readline()
+            if line.startswith("running"):
+                break
+            assert line, f"the CLI ended before solving: {proc.communicate()[1]}"
             assert time.monotonic() < deadline
         time.sleep(0.5)
         t0 = time.monotonic()
@@ -275,6 +282,9 @@ def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
         assert time.monotonic() - t0 < 5.0
     finally:
         proc.kill()
+        proc.stdout.close()
+        proc.stderr.close()
+        proc.wait()
     assert proc.returncode == 130, err
     assert "interrupted" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []

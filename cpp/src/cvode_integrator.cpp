@@ -48,6 +48,7 @@ class CvodeRun {
     check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
           "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem_, std::max(o.dt, 1e-12) * 10.0), "CVodeSetMaxStep");
+    if (o.max_order > 0) check(CVodeSetMaxOrd(mem_, o.max_order), "CVodeSetMaxOrd");
   }
   ~CvodeRun() {
     if (mem_) CVodeFree(&mem_);

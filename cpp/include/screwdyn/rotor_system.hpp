@@ -47,6 +47,7 @@ struct SimulationOptions {
   int max_iterations = 50;   // per step, average acceleration
   int record_every = 1;      // keep every k-th step (average acceleration)
   long max_steps = 0;        // 0: unlimited (CVODE: internal steps; AA: time steps)
+  int max_order = 0;         // CVODE maximum method order, 0: CVODE's default (5 BDF, 12 Adams)
   double wall_time_limit = 0.0;     // s, 0: unlimited
   double max_deflection_ratio = 0.02;  // element deflection / element diameter that means divergence
   Vec5 q0 = Vec5::Zero();

@@ -1,0 +1,144 @@
+"""Chambers, volume and pressure over the cycle.  Each test names its oracle."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+import screwdyn
+
+
+@pytest.fixture(scope="module")
+def comp() -> screwdyn.Compressor:
+    return screwdyn.cases.paper1997_compressor(points_per_lobe=1000)
+
+
+def _lens_outside(r0: float, r1: float) -> float:
+    """Area of a circle of radius r0 centred on a circle of radius r1, outside the latter."""
+    d, r, big = r1, r0, r1
+    a = (r**2 * np.arccos((d**2 + r**2 - big**2) / (2 * d * r))
+         + big**2 * np.arccos((d**2 + big**2 - r**2) / (2 * d * big))
+         - 0.5 * np.sqrt((-d + r + big) * (d + r - big) * (d - r + big) * (d + r + big)))
+    return np.pi * r**2 - a
+
+
+def test_male_groove_area_closed_form() -> None:
+    # Oracle: closed form -- male section = pitch disk + N lenses (circle-circle intersection);
+    # groove = (bore disk - section) / N.  Tolerance: polar trapezoid O(h^2) at 2000 points.
+    a, nm, nf = 0.036, 6, 7
+    c = screwdyn.cases.paper1997_compressor(points_per_lobe=2000)
+    r1 = a * nm / (nm + nf)
+    r0 = 0.3 * 2 * np.pi * a / (nm + nf)
+    section = np.pi * r1**2 + nm * _lens_outside(r0, r1)
+    groove = (np.pi * (r1 + r0) ** 2 - section) / nm
+    assert_allclose(c.groove_areas[0], groove, rtol=2e-5)
+    assert_allclose(c.male.area_polygon(), section, rtol=2e-5)  # second method: shoelace
+
+
+def test_volume_plateau_equals_groove_area_times_length(comp) -> None:
+    # Oracle: while a groove is wholly away from the mesh its gas columns fill the groove over
+    # the whole length: V = A_groove * L for each rotor's part.
+    _, vm, vf = comp.volume_parts()
+    am, af = comp.groove_areas
+    assert_allclose(vm.max(), am * comp.length, rtol=1e-9)
+    assert_allclose(vf.max(), af * comp.length, rtol=1e-9)
+    assert_allclose(comp.displacement, 6 * (am + af) * comp.length, rtol=1e-12)
+
+
+def test_volume_curve_shape(comp) -> None:
+    # Oracle: a chamber is born and dies at zero volume; never negative; it fills while the
+    # groove leaves the mesh (monotone rise) and is emptied towards discharge (monotone fall).
+    psi, v = comp.volume_curve()
+    assert v[0] == 0.0 and v[-1] == 0.0 and np.all(v >= 0)
+    k = int(np.argmax(v))
+    assert np.all(np.diff(v[: k + 1]) >= -1e-12 * v.max())
+    assert np.all(np.diff(v[k:]) <= 1e-12 * v.max())
+    assert psi.dtype == np.float64 and psi.flags["C_CONTIGUOUS"] and not psi.flags["WRITEABLE"]
+
+
+def test_volume_converges_with_profile_resolution() -> None:
+    # Oracle: convergence -- V at the port angles changes less and less as the tables refine.
+    vals = []
+    for n in (250, 500, 1000, 2000):
+        c = screwdyn.cases.paper1997_compressor(points_per_lobe=n)
+        vals.append([c.volume_at(c.suction_close), c.volume_at(c.discharge_open)])
+    d = np.abs(np.diff(np.array(vals), axis=0)).max(axis=1)
+    assert d[2] < d[0] / 3
+    assert d[2] < 2e-3 * vals[-1][0]
+
+
+def test_pressure_polytropic_and_ports(comp) -> None:
+    # Oracle: the cycle definition -- p_s up to closure, p V^n = const between the ports,
+    # p_d after discharge opens.
+    psi, p = comp.pressure_curve()
+    _, v = comp.volume_curve()
+    before = psi <= comp.suction_close
+    after = psi >= comp.discharge_open
+    mid = ~before & ~after
+    assert_allclose(p[before], comp.p_suction, rtol=0)
+    assert_allclose(p[after], comp.p_discharge, rtol=0)
+    vs = comp.volume_at(comp.suction_close)
+    assert_allclose(p[mid] * v[mid] ** 1.4, comp.p_suction * vs**1.4, rtol=1e-12)
+
+
+def test_under_and_over_compression(comp) -> None:
+    # Oracle: the built-in pressure ratio Vi^n against p_d/p_s -- the paper's case is
+    # under-compression (p before opening below p_d); a low p_d makes it over-compression.
+    pb = comp.pressure_before_discharge
+    assert_allclose(pb, comp.p_suction * comp.builtin_volume_ratio**1.4, rtol=1e-12)
+    assert pb < comp.p_discharge
+    over = comp.replace(p_discharge=400e3)
+    assert over.pressure_before_discharge > over.p_discharge
+    assert over.pressure_curve()[1].max() > over.p_discharge
+
+
+def test_indicated_work_closed_form(comp) -> None:
+    # Oracle: closed form of the p-V loop with V from 0 back to 0:
+    # W = -p_s V_s + (p_b V_d - p_s V_s)/(n - 1) + p_d V_d per chamber, N_m chambers/rev.
+    n = comp.polytropic_index
+    vs, vd = comp.volume_at(comp.suction_close), comp.volume_at(comp.discharge_open)
+    pb = comp.pressure_before_discharge
+    w = -comp.p_suction * vs + (pb * vd - comp.p_suction * vs) / (n - 1) + comp.p_discharge * vd
+    # tolerance: trapezoid in psi of V(psi) at 0.5 deg
+    assert_allclose(comp.indicated_work, 6 * w, rtol=2e-3)
+
+
+def test_volume_ratio_converges_with_angle_step(comp) -> None:
+    # Oracle: convergence in the cycle resolution (the port angles are grid nodes).
+    fine = comp.replace(angle_step=float(np.radians(0.1)))
+    assert_allclose(fine.builtin_volume_ratio, comp.builtin_volume_ratio, rtol=2e-4)
+
+
+def test_compressor_is_immutable_and_replace(comp) -> None:
+    # Oracle: the dataclass contract -- fields are read-only, replace gives a new object.
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        comp.length = 0.1  # type: ignore[misc]
+    c2 = comp.replace(p_discharge=500e3)
+    assert c2.p_discharge == 500e3 and comp.p_discharge == 1048e3
+    assert c2.male is comp.male and c2.center_distance == comp.center_distance
+
+
+@pytest.mark.parametrize(
+    ("changes", "match"),
+    [
+        ({"length": -0.1}, "length"),
+        ({"suction_close": 9.0, "discharge_open": 8.0}, "port angles"),
+        ({"p_suction": 0.0}, "p_suction"),
+        ({"wrap_angle": 7.0}, "wrap_angle"),
+        ({"polytropic_index": float("nan")}, "polytropic_index"),
+        ({"unsealed": "maybe"}, "unsealed"),
+    ],
+)
+def test_compressor_validation(comp, changes, match) -> None:
+    # Oracle: every bad argument is rejected with its name.
+    with pytest.raises(ValueError, match=match):
+        comp.replace(**changes)
+
+
+def test_paper_case_builtin_ratio_and_displacement(comp) -> None:
+    # Oracle: the documented preset numbers (docs/geometry.md), guarding against silent changes.
+    assert_allclose(comp.builtin_volume_ratio, 1.644, rtol=5e-3)
+    assert_allclose(comp.displacement, 5.75e-5, rtol=5e-3)

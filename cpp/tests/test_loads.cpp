@@ -1,0 +1,60 @@
+// Compression loads and reactions.  Each case names its oracle.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "screwdyn/compression.hpp"
+#include "screwdyn/errors.hpp"
+#include "screwdyn/rotor_pair.hpp"
+#include "screwdyn/seal_line.hpp"
+#include "screwdyn/types.hpp"
+
+using namespace screwdyn;
+
+TEST_CASE("uniform pressure on a closed helical surface: no lateral force, no torque") {
+  // Oracle: the integrands of Fx, Fy, Mz are theta-derivatives of periodic functions.
+  const int n = 300, N = 6;
+  std::vector<double> t(n), r(n);
+  for (int i = 0; i < n; ++i) {
+    const double u = 2 * kPi / N * i / n;
+    t[i] = u + 0.2 * std::sin(N * u) / N;
+    r[i] = 0.03 + 0.003 * std::cos(N * t[i]);
+  }
+  const Profile p(t, r, N);
+  std::vector<double> lo(n * N, -0.096), hi(n * N, 0.0), pr(n * N, 1e6);
+  const auto f = helical_patch_loads(p, lo, hi, pr, 3.7385 / 0.096, 0.0);
+  CHECK(std::abs(f[0]) < 1e-6);
+  CHECK(std::abs(f[1]) < 1e-6);
+  CHECK(std::abs(f[5]) < 1e-6);
+}
+
+TEST_CASE("paper-like case: periodic loads, Mz = -Fz/kappa, statics of the reactions") {
+  // Oracles: symmetry (period 2pi/Nm), the eq (9)/(12) identity, static equilibrium.
+  const double A = 0.036;
+  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 300);
+  const MeshGeometry mg{6, 7, A};
+  const Compressor c(SealLine::from_meshing(g.male, g.female, mg), 0.096, 3.7385,
+                     427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+  const auto ld = c.loads(13);
+  const double k = 3.7385 / 0.096;
+  for (int c6 = 0; c6 < 6; ++c6) {
+    CHECK(ld.male(0, c6) == doctest::Approx(ld.male(12, c6)).epsilon(1e-10));
+    CHECK(ld.female(0, c6) == doctest::Approx(ld.female(12, c6)).epsilon(1e-10));
+  }
+  for (int i = 0; i < 13; ++i) {
+    CHECK(ld.male(i, 5) == doctest::Approx(-ld.male(i, 2) / k).epsilon(1e-12));
+    CHECK(ld.male(i, 5) < 0.0);  // gas resists the male's positive rotation
+    CHECK(ld.male(i, 2) > 0.0);  // pushed towards the suction end
+  }
+  const auto r = simple_support_reactions(ld.male, 0.0315, -0.12);
+  for (int i = 0; i < 13; ++i) {
+    CHECK(std::abs(ld.male(i, 0) + r(i, 0) + r(i, 2)) < 1e-9);
+    CHECK(std::abs(ld.male(i, 4) + 0.0315 * r(i, 0) - 0.12 * r(i, 2)) < 1e-9);
+    CHECK(std::abs(ld.male(i, 3) - 0.0315 * r(i, 1) + 0.12 * r(i, 3)) < 1e-9);
+  }
+  CHECK(c.builtin_volume_ratio() > 1.0);
+  CHECK(c.pressure_before_discharge() < 1048e3);  // under-compression
+  CHECK_THROWS_AS(c.loads(1), InvalidArgument);
+  CHECK_THROWS_AS(simple_support_reactions(ld.male, 0.1, 0.1), InvalidArgument);
+}

@@ -12,8 +12,8 @@ namespace screwdyn {
 
 namespace {
 
-constexpr int kGamma = 181;  // rays across the cusp sector
-constexpr int kRho = 64;     // slice phases over one male pitch
+constexpr int kGamma = 121;  // rays across the cusp sector
+constexpr int kRho = 48;     // slice phases over one male pitch
 
 std::vector<double> trapezoid_weights(const Profile& p) {
   const int n = p.size();
@@ -240,22 +240,22 @@ void Compressor::build_columns(ChamberSide& s, bool is_male,
       if (is_male) {
         const double ux = std::cos(u), uy = std::sin(u);
         const double lim = std::min(Rmo, xc / ux);
-        r = ray_entry(pf, A, 0.0, -ratio * rho, 0.0, 0.0, ux, uy, 0.5 * pm.min_radius(), lim);
+        r = ray_entry(pf, A, 0.0, -ratio * rho, 0.0, 0.0, ux, uy, 0.5 * pm.min_radius(), lim, 32);
       } else {
         const double ux = std::cos(kPi + u), uy = std::sin(kPi + u);
         const double lim = std::min(Rfo, (xc - A) / ux);
-        r = ray_entry(pm, 0.0, 0.0, rho, A, 0.0, ux, uy, 0.5 * pf.min_radius(), lim);
+        r = ray_entry(pm, 0.0, 0.0, rho, A, 0.0, ux, uy, 0.5 * pf.min_radius(), lim, 32);
       }
       G[a * kRho + b] = r;
     }
   }
   const double Ro = is_male ? Rmo : Rfo;
+  const double i2pi = 1.0 / (2 * kPi), ipitch = 1.0 / pitch;
   auto rout = [&](double th, double rho) {
-    double u = is_male ? std::remainder(th + rho, 2 * kPi)
-                       : std::remainder(th - ratio * rho - kPi, 2 * kPi);
+    double u = is_male ? th + rho : th - ratio * rho - kPi;
+    u -= 2 * kPi * std::floor(u * i2pi + 0.5);
     if (!(std::abs(u) < gc)) return Ro;
-    double ph = std::fmod(rho, pitch);
-    if (ph < 0) ph += pitch;
+    double ph = rho - pitch * std::floor(rho * ipitch);
     const double fa = (u + gc) / (2 * gc) * (kGamma - 1), fb = ph / pitch * kRho;
     int ia = std::min(kGamma - 2, static_cast<int>(fa));
     int ib = static_cast<int>(fb);
@@ -433,17 +433,33 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
         }
         const double pn = pressure(tm - smin - ks * P + s.offset);
         if (m == 0) {
-          const End e0{-ca0 * ik, sa0 * ik, sa0 * ik * ik, ca0 * ik * ik, 0.0};
-          const End el{-cal * ik, sal * ik, L_ * cal * ik + sal * ik * ik,
-                       -L_ * sal * ik + cal * ik * ik, -L_};
+          // Exact helix integrals, both segments folded into one weighted difference:
+          // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
+          const double ik2 = ik * ik;
+          double S1, C1, Zs, Zc, Z0;
+          const double e0s = -ca0 * ik, e0c = sa0 * ik, e0zs = sa0 * ik2, e0zc = ca0 * ik2;
+          const double els = -cal * ik, elc = sal * ik, elzs = L_ * cal * ik + sal * ik2,
+                       elzc = -L_ * sal * ik + cal * ik2;
           if (cross) {
             const double po = pressure(tm - smin - (ks - 1) * P + s.offset);
-            const End ez = end_terms(zs, sx[i], cx[i], kap);
-            add_segment(acc, pn * w, R, Rp, kap, ez, e0);
-            add_segment(acc, po * w, R, Rp, kap, el, ez);
+            const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
+            const double ezzs = -zs * cx[i] * ik + sx[i] * ik2, ezzc = zs * sx[i] * ik + cx[i] * ik2;
+            const double dp = po - pn;
+            S1 = pn * e0s + dp * ezs - po * els;
+            C1 = pn * e0c + dp * ezc - po * elc;
+            Zs = pn * e0zs + dp * ezzs - po * elzs;
+            Zc = pn * e0zc + dp * ezzc - po * elzc;
+            Z0 = pn * (0.0 - zs) + po * (zs + L_);
           } else {
-            add_segment(acc, pn * w, R, Rp, kap, el, e0);
+            S1 = pn * (e0s - els), C1 = pn * (e0c - elc), Zs = pn * (e0zs - elzs),
+            Zc = pn * (e0zc - elzc), Z0 = pn * L_;
           }
+          acc[0] -= w * (Rp * S1 + R * C1);
+          acc[1] -= w * (R * S1 - Rp * C1);
+          acc[2] -= w * kap * R * Rp * Z0;
+          acc[3] -= w * (kap * R * R * Rp * S1 - (R * Zs - Rp * Zc));
+          acc[4] -= w * ((Rp * Zs + R * Zc) - kap * R * R * Rp * C1);
+          acc[5] += w * R * Rp * Z0;
         } else {
           const double gl = std::atan2(sal, cal);
           if (cross) {

@@ -92,7 +92,7 @@ double ray_entry(const Profile& p, double cx, double cy, double rotation, double
     const double s = lo + k * h;
     if (inside(s)) {
       double a = prev, bb = s;
-      for (int it = 0; it < 60 && bb - a > 1e-13 * (1.0 + std::abs(bb)); ++it) {
+      for (int it = 0; it < 60 && bb - a > 1e-10 * std::abs(hi - lo); ++it) {
         const double m = 0.5 * (a + bb);
         if (inside(m)) bb = m; else a = m;
       }

@@ -134,17 +134,17 @@ void bind_geometry(py::module_& m) {
   m.def("format_profile_text", &format_profile_text, py::arg("profile"), py::arg("seal_angle") = Vec{});
 
   m.def("generate_symmetric_circular",
-        [](int nm, int nf, double a, double r0, int n) {
+        [](int nm, int nf, double a, double r0, int n, double aspect) {
           std::unique_ptr<GeneratedPair> g;
           {
             py::gil_scoped_release rel;
-            g = std::make_unique<GeneratedPair>(generate_symmetric_circular(nm, nf, a, r0, n));
+            g = std::make_unique<GeneratedPair>(generate_symmetric_circular(nm, nf, a, r0, n, aspect));
           }
           return py::make_tuple(g->male, g->female, g->lobe_radius, to_array(g->female_sweep_angle),
                                 to_array(g->female_sweep_gap));
         },
         py::arg("male_lobes"), py::arg("female_lobes"), py::arg("center_distance"),
-        py::arg("lobe_radius"), py::arg("points_per_lobe"));
+        py::arg("lobe_radius"), py::arg("points_per_lobe"), py::arg("lobe_aspect") = 1.0);
   m.def("max_interference",
         [](const Profile& male, const Profile& female, int nm, int nf, double a, int n_rot) {
           py::gil_scoped_release rel;

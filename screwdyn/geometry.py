@@ -31,7 +31,7 @@ __all__ = [
 
 PathLike = Union[str, "os.PathLike[str]"]
 
-_FAMILIES = ("symmetric-circular",)
+_FAMILIES = ("symmetric-circular", "elliptic-arc")
 
 
 def generate_rotors(
@@ -42,6 +42,7 @@ def generate_rotors(
     family: str = "symmetric-circular",
     lobe_radius: float | None = None,
     points_per_lobe: int = 2000,
+    lobe_aspect: float = 0.8,
 ) -> tuple[Profile, Profile]:
     """Generate a conjugate male/female rotor pair by gearing theory.
 
@@ -51,6 +52,10 @@ def generate_rotors(
     (every female point is where the male body comes closest along its ray, so the common
     normal passes through the pitch point), capped by the female pitch circle.
 
+    Family ``"elliptic-arc"`` (a screwdyn variant, not from the literature): the same with the
+    lobe circle replaced by an ellipse of radial semi-axis ``lobe_radius`` and tangential
+    semi-axis ``lobe_aspect * lobe_radius``, so that the lobe is touched progressively.
+
     Parameters
     ----------
     male_lobes, female_lobes : int
@@ -59,11 +64,13 @@ def generate_rotors(
         Distance between the rotor axes A, m.  Pitch radii are A*N_m/(N_m+N_f) and
         A*N_f/(N_m+N_f).
     family : str
-        Profile family; only ``"symmetric-circular"`` so far.
+        ``"symmetric-circular"`` (documented family) or ``"elliptic-arc"``.
     lobe_radius : float, optional
         Radius of the lobe arc, m.  Default 0.3 of the pitch arc 2*pi*A/(N_m+N_f).
     points_per_lobe : int
         Table points per lobe of each rotor (16..200000).
+    lobe_aspect : float
+        Tangential/radial semi-axis ratio of the ``"elliptic-arc"`` lobe (0.3..1.5).
 
     Returns
     -------
@@ -75,8 +82,10 @@ def generate_rotors(
     r0 = -1.0 if lobe_radius is None else float(lobe_radius)
     if lobe_radius is not None and not (np.isfinite(r0) and r0 > 0):
         raise ValueError(f"lobe_radius must be positive and finite, got {lobe_radius!r}")
+    aspect = 1.0 if family == "symmetric-circular" else float(lobe_aspect)
     male, female, _, _, _ = _core.generate_symmetric_circular(
-        int(male_lobes), int(female_lobes), float(center_distance), r0, int(points_per_lobe)
+        int(male_lobes), int(female_lobes), float(center_distance), r0, int(points_per_lobe),
+        aspect,
     )
     return male, female
 

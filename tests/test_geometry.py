@@ -196,6 +196,29 @@ def test_profile_parser_errors_carry_line_numbers(text: str, match) -> None:
         screwdyn.parse_profile(text, "t.txt")
 
 
+def test_elliptic_arc_family_conjugate_and_polar() -> None:
+    # Oracles: gearing theory (no interference, contacts on the other profile) and the
+    # closed-form tip radius r_m + r0 of the elliptic lobe.
+    a = 0.05
+    male, female = screwdyn.generate_rotors(5, 6, a, family="elliptic-arc", lobe_aspect=0.7,
+                                            points_per_lobe=800)
+    chk = geometry.conjugacy_check(male, female, a, n_rot=60)
+    assert chk["max_interference"] < 1e-3 * a
+    assert chk["max_contact_gap"] < 2e-4 * a
+    assert_allclose(male.max_radius, a * 5 / 11 + 0.3 * 2 * np.pi * a / 11, rtol=1e-12)
+
+
+def test_sample_files_load() -> None:
+    # Oracle: the shipped sample tables (examples/data) parse and give a working seal line.
+    from pathlib import Path
+
+    data = Path(__file__).parent.parent / "examples" / "data"
+    s = screwdyn.load_seal_line(data / "paper1997_male.txt", data / "paper1997_female.txt",
+                                screwdyn.cases.PAPER1997_CENTER_DISTANCE)
+    assert s.male.lobes == 6 and s.female.lobes == 7
+    assert np.isfinite(s.male_angle).mean() > 0.8
+
+
 def test_generator_rejects_bad_arguments() -> None:
     # Oracle: input validation names the argument and value.
     with pytest.raises(ValueError, match="center_distance"):

@@ -135,29 +135,34 @@ namespace {
 // Distance along the female ray (from the female centre (A, 0), fixed angle gamma) to the
 // male body of the symmetric circular profile at male rotation rho: the pitch disk of radius
 // rm united with the lobe disks of radius r0 centred on it at 2*pi*j/Nm + rho.
-double entry_male_body(double gamma, double rho, double A, double rm, double r0, int nm) {
+double entry_male_body(double gamma, double rho, double A, double rm, double ar, double at,
+                       int nm) {
   const double ux = std::cos(gamma), uy = std::sin(gamma);
   const double inf = std::numeric_limits<double>::infinity();
-  auto hit = [&](double cx, double cy, double r) {  // first s >= 0 on the circle
+  // first s >= 0 on the ellipse centred at (cx, cy), semi-axes ar along e = (ex, ey), at across
+  auto hit = [&](double cx, double cy, double ex, double ey, double a1, double a2) {
     const double ox = A - cx, oy = -cy;
-    const double b = ox * ux + oy * uy, c = ox * ox + oy * oy - r * r;
-    const double disc = b * b - c;
+    const double o1 = (ox * ex + oy * ey) / a1, o2 = (-ox * ey + oy * ex) / a2;
+    const double u1 = (ux * ex + uy * ey) / a1, u2 = (-ux * ey + uy * ex) / a2;
+    const double qa = u1 * u1 + u2 * u2, qb = o1 * u1 + o2 * u2, qc = o1 * o1 + o2 * o2 - 1.0;
+    const double disc = qb * qb - qa * qc;
     if (disc < 0) return inf;
-    const double s1 = -b - std::sqrt(disc), s2 = -b + std::sqrt(disc);
+    const double s1 = (-qb - std::sqrt(disc)) / qa, s2 = (-qb + std::sqrt(disc)) / qa;
     if (s2 < 0) return inf;
     return std::max(s1, 0.0);
   };
-  double s = hit(0.0, 0.0, rm);
+  double s = hit(0.0, 0.0, 1.0, 0.0, rm, rm);
   for (int j = 0; j < nm; ++j) {
-    const double a = 2 * kPi * j / nm + rho;
-    s = std::min(s, hit(rm * std::cos(a), rm * std::sin(a), r0));
+    const double a = 2 * kPi * j / nm + rho, ex = std::cos(a), ey = std::sin(a);
+    s = std::min(s, hit(rm * ex, rm * ey, ex, ey, ar, at));
   }
   return s;
 }
 
 }  // namespace
 
-GeneratedPair generate_symmetric_circular(int nm, int nf, double A, double r0, int n) {
+GeneratedPair generate_symmetric_circular(int nm, int nf, double A, double r0, int n,
+                                          double aspect) {
   if (nm < 2 || nm > 32)
     throw InvalidArgument("male_lobes must be between 2 and 32, got " + std::to_string(nm));
   if (nf < 2 || nf > 32)
@@ -170,7 +175,22 @@ GeneratedPair generate_symmetric_circular(int nm, int nf, double A, double r0, i
   const double r1 = g.male_pitch_radius(), r2 = g.female_pitch_radius();
   if (!(r0 > 0)) r0 = 0.3 * 2 * kPi * A / (nm + nf);
   require_finite("lobe_radius", r0);
-  const double beta_m = 2 * std::asin(std::min(1.0, r0 / (2 * r1)));
+  if (!(aspect >= 0.3 && aspect <= 1.5))
+    throw InvalidArgument("lobe_aspect must be between 0.3 and 1.5, got " + detail::fmt(aspect));
+  // Lobe: ellipse centred on the pitch circle, semi-axes r0 (radial) and at = aspect*r0
+  // (tangential; aspect 1 is the circle).  Where it crosses the pitch circle: cos(chi_e) is
+  // the root in [-1, 0] of (ar^2 - at^2) c^2 + 2 r1 ar c + at^2 = 0.
+  const double ar = r0, at = aspect * r0;
+  double ce;
+  if (std::abs(ar - at) < 1e-12 * ar) {
+    ce = -at * at / (2 * r1 * ar);
+  } else {
+    const double qa = ar * ar - at * at, qb = 2 * r1 * ar, qc = at * at;
+    ce = (-qb + std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc))) / (2 * qa);
+  }
+  ce = std::clamp(ce, -1.0, 1.0);
+  const double chi_e = std::acos(ce);
+  const double beta_m = std::atan2(at * std::sin(chi_e), r1 + ar * std::cos(chi_e));
   const double beta_e = beta_m * r1 / r2;  // the groove's half-width on the female pitch circle
   const double rmax = 2 * r1 * std::sin(0.45 * kPi / std::max(nm, nf));
   if (!(beta_m < 0.9 * kPi / nm) || !(beta_e < 0.9 * kPi / nf))
@@ -182,12 +202,11 @@ GeneratedPair generate_symmetric_circular(int nm, int nf, double A, double r0, i
   // lobe is sampled evenly along its circle (uneven in polar angle), corners included; the
   // root evenly in polar angle.
   const int nl = n / 2;
-  const double chi_e = std::acos(-r0 / (2 * r1));
   std::vector<double> tm(n), rm(n);
   for (int i = 0; i < n; ++i) {
     if (i <= nl) {
       const double ch = -chi_e + 2 * chi_e * i / nl;
-      const double x = r1 + r0 * std::cos(ch), y = r0 * std::sin(ch);
+      const double x = r1 + ar * std::cos(ch), y = at * std::sin(ch);
       tm[i] = std::atan2(y, x);
       rm[i] = std::max(r1, std::hypot(x, y));
     } else {
@@ -214,7 +233,7 @@ GeneratedPair generate_symmetric_circular(int nm, int nf, double A, double r0, i
     }
     const double t = tf[i];
     // female ray at fixed angle t + beta, beta = -ratio*rho; window |t + beta - pi| < gw
-    auto f = [&](double rho) { return entry_male_body(t - ratio * rho, rho, A, r1, r0, nm); };
+    auto f = [&](double rho) { return entry_male_body(t - ratio * rho, rho, A, r1, ar, at, nm); };
     const int ns = 96;
     const double rc = (t - kPi) / ratio;
     const double lo = rc - gw / ratio, hi = rc + gw / ratio, h = (hi - lo) / ns;

@@ -57,9 +57,11 @@ struct GeneratedPair {
 // arc of radius r0 centred on the male pitch circle, the male root is the pitch circle; the
 // female is the conjugate envelope of the male body over the meshing (in polar form, capped by
 // the female pitch circle): a circular groove with flanks cut by the male lobe corners.
-// lobe_radius <= 0 picks 0.3 of the pitch arc 2*pi*A/(N_m+N_f).
+// lobe_radius <= 0 picks 0.3 of the pitch arc 2*pi*A/(N_m+N_f).  lobe_aspect != 1 replaces
+// the lobe circle by an ellipse with semi-axes r0 (radial) and lobe_aspect*r0 (tangential):
+// the "elliptic-arc" variant, whose lobe is touched progressively instead of all at once.
 GeneratedPair generate_symmetric_circular(int male_lobes, int female_lobes,
                                           double center_distance, double lobe_radius,
-                                          int points_per_lobe);
+                                          int points_per_lobe, double lobe_aspect = 1.0);
 
 }  // namespace screwdyn

@@ -376,13 +376,13 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
   // uniform pressure table over (spc, dpo) for O(1) look-up
   const int np = 4 * static_cast<int>(psi_.size());
   std::vector<double> ptab(np + 1);
-  const double hp = (dpo_ - spc_) / np;
+  const double hp = (dpo_ - spc_) / np, ihp = 1.0 / hp;
   for (int k = 0; k <= np; ++k) ptab[k] = pressure_at(spc_ + k * hp);
   ptab[np] = p_dpo_;
   auto pressure = [&](double psi) {
     if (!(psi > spc_)) return ps_;
     if (psi >= dpo_) return pd_;
-    const double r = (psi - spc_) / hp;
+    const double r = (psi - spc_) * ihp;
     const int j = std::min(np - 1, static_cast<int>(r));
     return ptab[j] + (r - j) * (ptab[j + 1] - ptab[j]);
   };
@@ -411,39 +411,47 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
     const double sL = std::sin(-kap * L_), cL = std::cos(-kap * L_);
     const double ik = 1.0 / kap, iP = 1.0 / P, Lt = L_ / tau_;
     LoadMatrix& res = side == 0 ? out.male : out.female;
+    std::vector<double> tmv(n_angles), stv(n_angles), ctv(n_angles), acc(6 * n_angles, 0.0);
     for (int ia = 0; ia < n_angles; ++ia) {
-      const double tm = period * ia / (n_angles - 1);
-      out.angle[ia] = tm;
-      const double st = std::sin(rate * tm), ct = std::cos(rate * tm);
-      double acc[6] = {0, 0, 0, 0, 0, 0};
-      for (size_t q = 0, i = 0; q < tot; ++q, i = (i + 1 == static_cast<size_t>(n) ? 0 : i + 1)) {
-        const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
-        const double sig = sg[q], smin = smn[q];
-        // section angle at z = 0 and at z = -L
-        const double sa0 = s0[q] * ct + c0[q] * st, ca0 = c0[q] * ct - s0[q] * st;
+      tmv[ia] = period * ia / (n_angles - 1);
+      out.angle[ia] = tmv[ia];
+      stv[ia] = std::sin(rate * tmv[ia]), ctv[ia] = std::cos(rate * tmv[ia]);
+    }
+    const double ik2 = ik * ik;
+    // Points outside, angles inside: the chamber index k of a line only grows with the male
+    // angle, so it is updated by comparison instead of floor() at every angle.  k is the
+    // largest integer with sig + k P <= (male angle) (sealed) or <= angle - tau/2 (unsealed).
+    for (size_t q = 0, i = 0; q < tot; ++q, i = (i + 1 == static_cast<size_t>(n) ? 0 : i + 1)) {
+      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+      const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                   b5 = w * R * Rp;
+      const bool sealed = s.sealed[i];
+      const double sig = sg[q] + (sealed ? 0.0 : 0.5 * tau_), smin = smn[q];
+      const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
+      double k = std::floor((tmv[0] - sig) * iP);
+      if (sig + k * P > tmv[0]) k -= 1;
+      if (sig + (k + 1) * P <= tmv[0]) k += 1;
+      for (int ia = 0; ia < n_angles; ++ia) {
+        const double tm = tmv[ia];
+        while (sig + (k + 1) * P <= tm) k += 1;
+        const double sa0 = s0[q] * ctv[ia] + c0[q] * stv[ia];
+        const double ca0 = c0[q] * ctv[ia] - s0[q] * stv[ia];
         const double sal = sa0 * cL + ca0 * sL, cal = ca0 * cL - sa0 * sL;
-        double ks, zs = 0.0;
-        bool cross = false;
-        if (s.sealed[i]) {
-          ks = std::floor((tm - sig) * iP);
-          const double rs = sig + ks * P;
-          if (rs >= tm - tau_) cross = true, zs = (rs - tm) * Lt;
-        } else {
-          ks = std::floor((tm - 0.5 * tau_ - sig) * iP);
-        }
-        const double pn = pressure(tm - smin - ks * P + s.offset);
+        const double rs = sig + k * P;
+        const bool cross = sealed && rs >= tm - tau_;
+        const double zs = cross ? (rs - tm) * Lt : 0.0;
+        const double pn = pressure(tm - smin - k * P + s.offset);
+        double* a = &acc[6 * ia];
         if (m == 0) {
           // Exact helix integrals, both segments folded into one weighted difference:
           // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
-          const double ik2 = ik * ik;
           double S1, C1, Zs, Zc, Z0;
           const double e0s = -ca0 * ik, e0c = sa0 * ik, e0zs = sa0 * ik2, e0zc = ca0 * ik2;
           const double els = -cal * ik, elc = sal * ik, elzs = L_ * cal * ik + sal * ik2,
                        elzc = -L_ * sal * ik + cal * ik2;
           if (cross) {
-            const double po = pressure(tm - smin - (ks - 1) * P + s.offset);
-            const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
-            const double ezzs = -zs * cx[i] * ik + sx[i] * ik2, ezzc = zs * sx[i] * ik + cx[i] * ik2;
+            const double po = pressure(tm - smin - (k - 1) * P + s.offset);
+            const double ezzs = zs * ezs + sx[i] * ik2, ezzc = zs * ezc + cx[i] * ik2;
             const double dp = po - pn;
             S1 = pn * e0s + dp * ezs - po * els;
             C1 = pn * e0c + dp * ezc - po * elc;
@@ -454,25 +462,31 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
             S1 = pn * (e0s - els), C1 = pn * (e0c - elc), Zs = pn * (e0zs - elzs),
             Zc = pn * (e0zc - elzc), Z0 = pn * L_;
           }
-          acc[0] -= w * (Rp * S1 + R * C1);
-          acc[1] -= w * (R * S1 - Rp * C1);
-          acc[2] -= w * kap * R * Rp * Z0;
-          acc[3] -= w * (kap * R * R * Rp * S1 - (R * Zs - Rp * Zc));
-          acc[4] -= w * ((Rp * Zs + R * Zc) - kap * R * R * Rp * C1);
-          acc[5] += w * R * Rp * Z0;
+          a[0] -= b1 * S1 + b2 * C1;
+          a[1] -= b2 * S1 - b1 * C1;
+          a[2] -= b3 * Z0;
+          a[3] -= b4 * S1 - (b2 * Zs - b1 * Zc);
+          a[4] -= (b1 * Zs + b2 * Zc) - b4 * C1;
+          a[5] += b5 * Z0;
         } else {
           const double gl = std::atan2(sal, cal);
           if (cross) {
-            const double po = pressure(tm - smin - (ks - 1) * P + s.offset);
-            add_segment_trap(acc, pn * w, R, Rp, kap, gl + kap * (zs + L_), zs, 0.0, m);
-            add_segment_trap(acc, po * w, R, Rp, kap, gl, -L_, zs, m);
+            const double po = pressure(tm - smin - (k - 1) * P + s.offset);
+            add_segment_trap(a, pn * w, R, Rp, kap, gl + kap * (zs + L_), zs, 0.0, m);
+            add_segment_trap(a, po * w, R, Rp, kap, gl, -L_, zs, m);
           } else {
-            add_segment_trap(acc, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
+            add_segment_trap(a, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
           }
         }
       }
-      for (int c = 0; c < 6; ++c) res(ia, c) = acc[c];
     }
+    for (int ia = 0; ia < n_angles; ++ia)
+      for (int c = 0; c < 6; ++c) {
+        if (!std::isfinite(acc[6 * ia + c]))
+          throw InvalidArgument("non-finite compression load at male angle " +
+                                detail::fmt(tmv[ia]) + " rad: check the profile tables");
+        res(ia, c) = acc[6 * ia + c];
+      }
   }
   return out;
 }

@@ -231,3 +231,15 @@ def test_to_periodic_load(comp) -> None:
     ld = comp.compression_loads(n_angles=31)
     load = ld.to_periodic_load("male", speed=2 * np.pi * 60)
     assert load is not None
+
+
+@pytest.mark.xfail(strict=True, reason="open issue: female chamber pairing of the symmetric "
+                   "circular profile (docs/loads.md, 'Open issue'); shaft work is 1.25x p-V work")
+def test_energy_balance_shaft_work_equals_pv_work() -> None:
+    # Oracle: energy conservation -- over one revolution the work of the gas torques on both
+    # rotors equals the indicated (p-V) work of the N_m chambers.
+    c = screwdyn.cases.paper1997_compressor(points_per_lobe=500)
+    ld = c.compression_loads(n_angles=361)
+    mz = ld.male[:, 5] - 6 / 7 * ld.female[:, 5]
+    shaft = -6 * float(np.sum(0.5 * (mz[1:] + mz[:-1]) * np.diff(ld.angle)))
+    assert_allclose(shaft, c.indicated_work, rtol=0.05)

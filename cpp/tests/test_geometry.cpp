@@ -114,3 +114,35 @@ TEST_CASE("generated 6/7 pair: closed-form male, no interference, seal on both p
   CHECK(c.col(2).maxCoeff() <= 0.0);
   CHECK(c.col(2).minCoeff() >= -0.096);
 }
+
+TEST_CASE("profile parser: mutated and random input only ever raises InvalidArgument") {
+  // Oracle: robustness contract of the fuzz target -- any byte string either parses into a
+  // valid Profile or throws InvalidArgument (never another exception, never a crash).
+  const std::string good = format_profile_text(smooth(20), std::vector<double>(20, 0.1));
+  unsigned state = 12345u;
+  auto rnd = [&]() { return state = state * 1103515245u + 12345u, (state >> 16) & 0x7fff; };
+  int parsed = 0, rejected = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string s = good;
+    const int edits = 1 + static_cast<int>(rnd() % 6);
+    for (int e = 0; e < edits; ++e) {
+      const size_t pos = rnd() % s.size();
+      switch (rnd() % 4) {
+        case 0: s[pos] = static_cast<char>(rnd() % 256); break;
+        case 1: s.erase(pos, 1 + rnd() % 8); break;
+        case 2: s.insert(pos, 1, "0123456789.-+eEnan \n#,"[rnd() % 22]); break;
+        default: s = s.substr(0, pos); break;
+      }
+      if (s.empty()) s = "x";
+    }
+    try {
+      const auto t = parse_profile_text(s, "fuzz");
+      CHECK(t.profile.size() >= 3);
+      ++parsed;
+    } catch (const InvalidArgument&) {
+      ++rejected;
+    }
+  }
+  CHECK(parsed + rejected == 3000);
+  CHECK(rejected > 0);
+}

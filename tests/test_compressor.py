@@ -142,3 +142,43 @@ def test_paper_case_builtin_ratio_and_displacement(comp) -> None:
     # Oracle: the documented preset numbers (docs/geometry.md), guarding against silent changes.
     assert_allclose(comp.builtin_volume_ratio, 1.644, rtol=5e-3)
     assert_allclose(comp.displacement, 5.75e-5, rtol=5e-3)
+
+
+def _lens(big: float, r: float, d: float) -> float:
+    """Intersection area of two circles of radii big and r at centre distance d."""
+    return (r**2 * np.arccos((d**2 + r**2 - big**2) / (2 * d * r))
+            + big**2 * np.arccos((d**2 + big**2 - r**2) / (2 * d * big))
+            - 0.5 * np.sqrt((-d + r + big) * (d + r - big) * (d - r + big) * (d + r + big)))
+
+
+def test_live_chambers_fill_the_housing(comp) -> None:
+    # Oracle: second independent route to the volume -- at any male angle the chambers alive
+    # (one every 2*pi/N_m of cycle angle) share out all the gas in the housing: union of the two
+    # bores minus both rotor sections (closed-form circle areas, shoelace rotor areas), times L.
+    # Tolerance: gas hidden from both rotor centres near the cusps is not in any column (0.6 %).
+    psi, v = comp.volume_curve()
+    rm, rf, a = comp.male.max_radius, comp.female.max_radius, comp.center_distance
+    union = np.pi * rm**2 + np.pi * rf**2 - _lens(rm, rf, a)
+    gas = (union - comp.male.area_polygon() - comp.female.area_polygon()) * comp.length
+    for p0 in np.radians([0.0, 15.0, 30.0, 45.0]):
+        live = sum(np.interp(p0 + j * np.pi / 3, psi, v, left=0.0, right=0.0)
+                   for j in range(-2, 14))
+        assert_allclose(live, gas, rtol=6e-3)
+
+
+def test_seal_angles_converge_with_resolution() -> None:
+    # Oracle: convergence -- seal angles of the female of the generated pair (groove and its
+    # flanks cut by the male lobe corners), interpolated to common angles, change less and less
+    # as the tables refine.
+    a = 0.05
+    probe = np.pi + np.linspace(-0.5, 0.5, 81)  # female groove window and lands, rad
+
+    def seal_at(n: int) -> np.ndarray:
+        m, f = screwdyn.generate_rotors(6, 7, a, points_per_lobe=n)
+        s = screwdyn.seal_line(m, f, a)
+        ok = np.isfinite(s.female_angle)
+        return np.interp(probe, f.theta[ok], s.female_angle[ok])
+
+    s1, s2, s3 = seal_at(250), seal_at(1000), seal_at(4000)
+    assert np.abs(s3 - s2).max() < np.abs(s2 - s1).max() + 1e-9
+    assert np.abs(s3 - s2).max() < 1e-3

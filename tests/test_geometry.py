@@ -108,6 +108,18 @@ def test_generated_pairs_conjugate_no_interference(nm: int, nf: int) -> None:
     assert chk["contact_fraction"] > 0.8
 
 
+def test_generated_pair_symmetry() -> None:
+    # Oracle: symmetry of the family -- the male lobe is symmetric about its axis (theta = 0),
+    # the female groove about theta = pi; the seal angles are antisymmetric likewise.
+    m, f = screwdyn.generate_rotors(6, 7, 0.05, points_per_lobe=1000)
+    t = np.linspace(-0.5, 0.5, 101)
+    assert_allclose(m.radius_at(t), m.radius_at(-t), rtol=2e-5)
+    assert_allclose(f.radius_at(np.pi + t), f.radius_at(np.pi - t), rtol=2e-5)
+    s = screwdyn.seal_line(m, f, 0.05)
+    root = (m.theta > 0.35) & (m.theta < 0.7)  # male root: touched on the line of centres
+    assert_allclose(s.male_angle[root], -m.theta[root], atol=1e-9)
+
+
 def test_interference_converges_with_resolution() -> None:
     # Oracle: convergence -- the residual penetration of the tabulated pair shrinks at least
     # linearly as the table is refined (exact conjugate pair in the limit).

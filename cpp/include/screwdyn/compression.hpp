@@ -79,7 +79,6 @@ class Compressor {
   void build_columns(ChamberSide& s, bool is_male, std::vector<std::vector<double>>& cum);
   double side_volume(const ChamberSide& s, const std::vector<std::vector<double>>& cum,
                      double psi_own) const;
-  double side_pressure_psi(const ChamberSide& s, double theta_m, double smin, double k) const;
 
   SealLine seal_;
   double L_, tau_, spc_, dpo_, ps_, pd_, n_;

@@ -38,14 +38,16 @@ print(f"from files (400 points/lobe): V_i = {tab.builtin_volume_ratio:.3f}, "
 if "--plot" in sys.argv:
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    fig, ax = plt.subplots(1, 4, figsize=(16, 4))  # paper Figures 4(a)-(c) and 5
     deg = np.degrees(ld.angle)
     for k in range(3):
         ax[0].plot(deg, ld.male[:, k], label=names[k])
     ax[1].plot(deg, ld.male[:, 3], label="Mx")
     ax[1].plot(deg, ld.male[:, 4], label="My")
-    ax[2].plot(deg, r.male_suction[:, 0], label="Rsx")
-    ax[2].plot(deg, r.male_suction[:, 1], label="Rsy")
+    ax[2].plot(deg, ld.male[:, 5], label="Mz male")
+    ax[2].plot(deg, ld.female[:, 5], label="Mz female")
+    ax[3].plot(deg, r.male_suction[:, 0], label="Rsx")
+    ax[3].plot(deg, r.male_suction[:, 1], label="Rsy")
     for a in ax:
         a.set_xlabel("male angle (deg)")
         a.legend()

@@ -46,6 +46,8 @@ def test_volume_plateau_equals_groove_area_times_length(comp) -> None:
     assert_allclose(vm.max(), am * comp.length, rtol=1e-9)
     assert_allclose(vf.max(), af * comp.length, rtol=1e-9)
     assert_allclose(comp.displacement, 6 * (am + af) * comp.length, rtol=1e-12)
+    # theoretical displacement per chamber against the volume curve's maximum
+    assert_allclose(comp.volume_curve()[1].max(), comp.displacement / 6, rtol=1e-3)
 
 
 def test_volume_curve_shape(comp) -> None:

@@ -108,6 +108,18 @@ def test_generated_pairs_conjugate_no_interference(nm: int, nf: int) -> None:
     assert chk["contact_fraction"] > 0.8
 
 
+def test_generated_pair_symmetry() -> None:
+    # Oracle: symmetry of the family -- the male lobe is symmetric about its axis (theta = 0),
+    # the female groove about theta = pi; the seal angles are antisymmetric likewise.
+    m, f = screwdyn.generate_rotors(6, 7, 0.05, points_per_lobe=1000)
+    t = np.linspace(-0.5, 0.5, 101)
+    assert_allclose(m.radius_at(t), m.radius_at(-t), rtol=2e-5)
+    assert_allclose(f.radius_at(np.pi + t), f.radius_at(np.pi - t), rtol=2e-5)
+    s = screwdyn.seal_line(m, f, 0.05)
+    root = (m.theta > 0.35) & (m.theta < 0.7)  # male root: touched on the line of centres
+    assert_allclose(s.male_angle[root], -m.theta[root], atol=1e-9)
+
+
 def test_interference_converges_with_resolution() -> None:
     # Oracle: convergence -- the residual penetration of the tabulated pair shrinks at least
     # linearly as the table is refined (exact conjugate pair in the limit).
@@ -194,6 +206,29 @@ def test_profile_parser_errors_carry_line_numbers(text: str, match) -> None:
         return
     with pytest.raises(ValueError, match=match):
         screwdyn.parse_profile(text, "t.txt")
+
+
+def test_elliptic_arc_family_conjugate_and_polar() -> None:
+    # Oracles: gearing theory (no interference, contacts on the other profile) and the
+    # closed-form tip radius r_m + r0 of the elliptic lobe.
+    a = 0.05
+    male, female = screwdyn.generate_rotors(5, 6, a, family="elliptic-arc", lobe_aspect=0.7,
+                                            points_per_lobe=800)
+    chk = geometry.conjugacy_check(male, female, a, n_rot=60)
+    assert chk["max_interference"] < 1e-3 * a
+    assert chk["max_contact_gap"] < 2e-4 * a
+    assert_allclose(male.max_radius, a * 5 / 11 + 0.3 * 2 * np.pi * a / 11, rtol=1e-12)
+
+
+def test_sample_files_load() -> None:
+    # Oracle: the shipped sample tables (examples/data) parse and give a working seal line.
+    from pathlib import Path
+
+    data = Path(__file__).parent.parent / "examples" / "data"
+    s = screwdyn.load_seal_line(data / "paper1997_male.txt", data / "paper1997_female.txt",
+                                screwdyn.cases.PAPER1997_CENTER_DISTANCE)
+    assert s.male.lobes == 6 and s.female.lobes == 7
+    assert np.isfinite(s.male_angle).mean() > 0.8
 
 
 def test_generator_rejects_bad_arguments() -> None:

@@ -43,6 +43,23 @@ void Bearing::element_trig(double cage_angle, ElementTrig& t) const {
   }
 }
 
+void Bearing::check_element_geometry(const char* element, const char* count) const {
+  const std::string diameter = std::string(element) + "_diameter";
+  require_positive(diameter.c_str(), D_);
+  require_positive("pitch_diameter", dm_);
+  if (!(dm_ > D_))
+    throw InvalidArgument("pitch_diameter must exceed " + diameter + " " + detail::fmt(D_) +
+                          ", got " + detail::fmt(dm_));
+  if (!(rc_ < D_))
+    throw InvalidArgument("radial_clearance must be smaller than " + diameter + " " +
+                          detail::fmt(D_) + ", got " + detail::fmt(rc_));
+  if (D_ * n_ > kPi * dm_ * 1.0000001)
+    throw InvalidArgument(std::string(count) + " = " + std::to_string(n_) + " " + element +
+                          "s of diameter " + detail::fmt(D_) +
+                          " m do not fit on the pitch circle of diameter " + detail::fmt(dm_) +
+                          " m");
+}
+
 double Bearing::deflection_bound(const Vec5& d) const {
   return d.head<2>().norm() + std::abs(d[2]) + 0.5 * dm_ * d.tail<2>().norm();
 }
@@ -148,19 +165,8 @@ Vec5 Bearing::static_displacement(const Vec5& applied, double cage_angle) const 
 
 RollerBearing::RollerBearing(int n, double D, double l, double dm, double rc)
     : Bearing(n, D, dm, rc), l_(l) {
-  require_positive("roller_diameter", D);
+  check_element_geometry("roller", "n_rollers");
   require_positive("effective_length", l);
-  require_positive("pitch_diameter", dm);
-  if (!(dm > D))
-    throw InvalidArgument("pitch_diameter must exceed roller_diameter " + detail::fmt(D) +
-                          ", got " + detail::fmt(dm));
-  if (!(rc < D))
-    throw InvalidArgument("radial_clearance must be smaller than roller_diameter " +
-                          detail::fmt(D) + ", got " + detail::fmt(rc));
-  if (D * n > kPi * dm * 1.0000001)
-    throw InvalidArgument("n_rollers = " + std::to_string(n) + " rollers of diameter " +
-                          detail::fmt(D) + " m do not fit on the pitch circle of diameter " +
-                          detail::fmt(dm) + " m");
   const double ki = hertz::roller_contact_constant(l);
   K_ = hertz::combined_constant(ki, ki, 10.0 / 9.0);
 }
@@ -234,8 +240,7 @@ double RollerBearing::potential_energy(const Vec5& d, const ElementTrig& t) cons
 BallBearing::BallBearing(int n, double D, double dm, double ri, double ro, double alpha0,
                          double rc, bool four_point)
     : Bearing(n, D, dm, rc), ri_(ri), ro_(ro), alpha0_(alpha0), four_point_(four_point) {
-  require_positive("ball_diameter", D);
-  require_positive("pitch_diameter", dm);
+  check_element_geometry("ball", "n_balls");
   require_positive("inner_groove_radius", ri);
   require_positive("outer_groove_radius", ro);
   require_finite("contact_angle", alpha0);
@@ -247,16 +252,6 @@ BallBearing::BallBearing(int n, double D, double dm, double ri, double ro, doubl
                           detail::fmt(0.5 * D) + " m), got " + detail::fmt(ro));
   if (!(alpha0 >= 0.0 && alpha0 < 0.5 * kPi))
     throw InvalidArgument("contact_angle must lie in [0, pi/2) rad, got " + detail::fmt(alpha0));
-  if (!(dm > D))
-    throw InvalidArgument("pitch_diameter must exceed ball_diameter " + detail::fmt(D) +
-                          ", got " + detail::fmt(dm));
-  if (!(rc < D))
-    throw InvalidArgument("radial_clearance must be smaller than ball_diameter " +
-                          detail::fmt(D) + ", got " + detail::fmt(rc));
-  if (D * n > kPi * dm * 1.0000001)
-    throw InvalidArgument("n_balls = " + std::to_string(n) + " balls of diameter " +
-                          detail::fmt(D) + " m do not fit on the pitch circle of diameter " +
-                          detail::fmt(dm) + " m");
   if (four_point && !(alpha0 > 0.0))
     throw InvalidArgument("a four_point bearing needs a positive contact_angle (two opposed "
                           "sets at +-alpha0), got " + detail::fmt(alpha0));
@@ -350,16 +345,10 @@ Eigen::MatrixXd BallBearing::set_loads(const Vec5& d, double cage_angle) const {
   check_call(d, cage_angle);
   ElementTrig t;
   element_trig(cage_angle, t);
-  Eigen::MatrixXd q(n_, n_sets());
-  for (int j = 0; j < n_; ++j) {
-    const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
-    const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
-    for (int set = 0; set < n_sets(); ++set) {
-      const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
-      const double delta = std::sqrt(u * u + v * v) - A_;
-      q(j, set) = (delta > 0.0 && contact_side_ok(set, u)) ? K_ * std::pow(delta, 1.5) : 0.0;
-    }
-  }
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n_, n_sets());
+  for_each_contact(d, t, [&](int j, int set, double, double, double delta) {
+    q(j, set) = K_ * std::pow(delta, 1.5);
+  });
   return q;
 }
 
@@ -372,39 +361,22 @@ Eigen::MatrixXd BallBearing::contact_angles(const Vec5& d, double cage_angle) co
   ElementTrig t;
   element_trig(cage_angle, t);
   Eigen::MatrixXd a(n_, n_sets());
-  for (int j = 0; j < n_; ++j) {
-    const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
-    const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
-    for (int set = 0; set < n_sets(); ++set)
-      a(j, set) = std::atan2((set == 0 ? As_ : -As_) + dz, Ac_ + dr);  // eq (29)
-  }
+  // eq (29) for every element and set, in contact or not (a geometric quantity)
+  for_each_geometry(d, t, [&](int j, int set, double u, double v) { a(j, set) = std::atan2(u, v); });
   return a;
 }
 
 double BallBearing::potential_energy(const Vec5& d, const ElementTrig& t) const {
   double e = 0.0;
-  for (int j = 0; j < n_; ++j) {
-    const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
-    const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
-    for (int set = 0; set < n_sets(); ++set) {
-      const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
-      const double delta = std::sqrt(u * u + v * v) - A_;
-      if (delta > 0.0 && contact_side_ok(set, u)) e += K_ * std::pow(delta, 2.5) / 2.5;
-    }
-  }
+  for_each_contact(d, t, [&](int, int, double, double, double delta) {
+    e += K_ * std::pow(delta, 2.5) / 2.5;
+  });
   return e;
 }
 
 double BallBearing::max_deflection(const Vec5& d, const ElementTrig& t) const {
   double m = 0.0;
-  for (int j = 0; j < n_; ++j) {
-    const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
-    const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
-    for (int set = 0; set < n_sets(); ++set) {
-      const double u = (set == 0 ? As_ : -As_) + dz, v = Ac_ + dr;
-      if (contact_side_ok(set, u)) m = std::max(m, std::sqrt(u * u + v * v) - A_);
-    }
-  }
+  for_each_contact(d, t, [&](int, int, double, double, double delta) { m = std::max(m, delta); });
   return m;
 }
 

@@ -64,6 +64,9 @@ class Bearing {
  protected:
   Bearing(int n_elements, double element_diameter, double pitch_diameter,
           double radial_clearance);
+  // Positive sizes, pitch circle larger than the element, clearance smaller than the element,
+  // and the elements fit on the pitch circle; messages name e.g. "roller_diameter".
+  void check_element_geometry(const char* element, const char* count) const;
   int n_;
   double D_, dm_, rc_;
   std::vector<double> base_c_, base_s_;
@@ -130,6 +133,25 @@ class BallBearing final : public Bearing {
   // such restriction.
   bool contact_side_ok(int set, double u) const {
     return alpha0_ == 0.0 || (set == 0 ? u > 0.0 : u < 0.0);
+  }
+  // f(j, set, u, v) for every element and contact set, with u = +-A sin(a0) + dz and
+  // v = A cos(a0) + dr (eqs 25-27, 29).
+  template <class F>
+  void for_each_geometry(const Vec5& d, const ElementTrig& t, F&& f) const {
+    for (int j = 0; j < n_; ++j) {
+      const double dz = d[2] + rj_ * (d[3] * t.s[j] - d[4] * t.c[j]);
+      const double dr = d[0] * t.c[j] + d[1] * t.s[j] - rc_;
+      for (int set = 0; set < n_sets(); ++set) f(j, set, (set == 0 ? As_ : -As_) + dz, Ac_ + dr);
+    }
+  }
+  // f(j, set, u, v, delta) for every contact that carries load (delta > 0, eq 24).
+  template <class F>
+  void for_each_contact(const Vec5& d, const ElementTrig& t, F&& f) const {
+    for_each_geometry(d, t, [&](int j, int set, double u, double v) {
+      if (!contact_side_ok(set, u)) return;
+      const double delta = std::sqrt(u * u + v * v) - A_;
+      if (delta > 0.0) f(j, set, u, v, delta);
+    });
   }
   double ri_, ro_, alpha0_, A_, rj_, Ki_, Ko_, K_;
   bool four_point_;

@@ -87,7 +87,7 @@ void bind_bearings(py::module_& m) {
       .def(
           "stiffness",
           [](const Bearing& self, const Eigen::Ref<const Eigen::VectorXd>& d, double cage) {
-            return Eigen::MatrixXd(self.stiffness(as_vec5(d, "disp"), cage));
+            return RowMatrix(self.stiffness(as_vec5(d, "disp"), cage));
           },
           py::arg("disp"), py::arg("cage_angle") = 0.0,
           "Analytic 5x5 stiffness -d loads / d disp.")
@@ -158,14 +158,14 @@ void bind_bearings(py::module_& m) {
           [](const BallBearing& self, const Eigen::Ref<const Eigen::VectorXd>& d, double cage) {
             auto a = self.contact_angles(as_vec5(d, "disp"), cage);
             if (!self.four_point()) return py::cast(Eigen::VectorXd(a.col(0)));
-            return py::cast(a);
+            return py::cast(RowMatrix(a));
           },
           py::arg("disp"), py::arg("cage_angle") = 0.0,
           "Loaded contact angles alpha_j (rad) of eq (29): shape (Z,), or (Z, 2) for four_point.")
       .def(
           "set_loads",
           [](const BallBearing& self, const Eigen::Ref<const Eigen::VectorXd>& d, double cage) {
-            return self.set_loads(as_vec5(d, "disp"), cage);
+            return RowMatrix(self.set_loads(as_vec5(d, "disp"), cage));
           },
           py::arg("disp"), py::arg("cage_angle") = 0.0,
           "Normal load of each element and contact set (N), shape (Z, n_sets).")

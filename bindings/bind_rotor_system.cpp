@@ -45,14 +45,19 @@ void bind_rotor_system(py::module_& m) {
              return std::make_shared<LinearSupport>(Mat5(k));
            }),
            py::arg("stiffness"))
-      .def_property_readonly("matrix", [](const LinearSupport& s) { return Eigen::MatrixXd(s.matrix()); })
+      .def_property_readonly("matrix", [](const LinearSupport& s) { return RowMatrix(s.matrix()); })
       .def(py::pickle([](const LinearSupport& s) { return py::make_tuple(Eigen::MatrixXd(s.matrix())); },
                       [](py::tuple t) {
                         return std::make_shared<LinearSupport>(Mat5(t[0].cast<Eigen::MatrixXd>()));
                       }));
 
   py::class_<Load, std::shared_ptr<Load>>(m, "Load")
-      .def("at", [](const Load& l, double t) { return Eigen::VectorXd(l.at(t)); }, py::arg("t"),
+      .def("at",
+           [](const Load& l, double t) {
+             require_finite("t", t);
+             return Eigen::VectorXd(l.at(t));
+           },
+           py::arg("t"),
            "Load [fx, fy, fz, mx, my] at time t (s).")
       .def("mean", [](const Load& l) { return Eigen::VectorXd(l.mean()); })
       .def("discontinuities", [](const Load& l, double t0, double t1) {
@@ -88,7 +93,7 @@ void bind_rotor_system(py::module_& m) {
            py::arg("angle"), py::arg("table"), py::arg("speed"), py::arg("period"),
            py::arg("phase") = 0.0)
       .def_property_readonly("angle", &PeriodicLoad::angle)
-      .def_property_readonly("table", [](const PeriodicLoad& l) { return Eigen::MatrixXd(l.table()); })
+      .def_property_readonly("table", [](const PeriodicLoad& l) { return RowMatrix(l.table()); })
       .def_property_readonly("speed", &PeriodicLoad::speed)
       .def_property_readonly("period", &PeriodicLoad::period)
       .def_property_readonly("phase", &PeriodicLoad::phase);
@@ -110,20 +115,20 @@ void bind_rotor_system(py::module_& m) {
       .def_property_readonly("speed", &RotorSystem::speed)
       .def_property_readonly("load_position", &RotorSystem::load_position)
       .def("cage_angle", &RotorSystem::cage_angle, py::arg("support"), py::arg("t"))
-      .def("mass_matrix", [](const RotorSystem& s) { return Eigen::MatrixXd(s.mass_matrix()); })
+      .def("mass_matrix", [](const RotorSystem& s) { return RowMatrix(s.mass_matrix()); })
       .def("gyroscopic_matrix",
-           [](const RotorSystem& s, double w) { return Eigen::MatrixXd(s.gyroscopic_matrix(w)); },
+           [](const RotorSystem& s, double w) { return RowMatrix(s.gyroscopic_matrix(w)); },
            py::arg("speed"))
       .def("stiffness_matrix",
            [](const RotorSystem& s, const Eigen::Ref<const Eigen::VectorXd>& q, double t) {
-             return Eigen::MatrixXd(s.stiffness_matrix(vec5(q, "q"), t));
+             return RowMatrix(s.stiffness_matrix(vec5(q, "q"), t));
            },
            py::arg("q"), py::arg("t") = 0.0)
       .def("bearing_force",
            [](const RotorSystem& s, double t, const Eigen::Ref<const Eigen::VectorXd>& q) {
              std::vector<Vec5> local;
              Vec5 f = s.bearing_force(t, vec5(q, "q"), nullptr, &local);
-             Eigen::MatrixXd l(local.size(), 5);
+             RowMatrix l(local.size(), 5);
              for (std::size_t k = 0; k < local.size(); ++k) l.row(k) = local[k].transpose();
              return py::make_tuple(Eigen::VectorXd(f), l);
            },

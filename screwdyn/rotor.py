@@ -37,10 +37,21 @@ SumLoad = _core.SumLoad
 METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
 
 
+def _real_array(value: Any, name: str) -> np.ndarray:
+    """``value`` as a float64 array; complex, text and object input is a TypeError."""
+    try:
+        raw = np.asarray(value)
+    except ValueError as exc:  # ragged nesting
+        raise ValueError(f"{name} must be a rectangular array of numbers: {exc}") from exc
+    if raw.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must be real numbers, got an array of dtype {raw.dtype}")
+    return raw.astype(float)
+
+
 def _vec5(value: Any, name: str) -> np.ndarray:
     try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
+        arr = _real_array(value, name)
+    except ValueError as exc:
         raise TypeError(f"{name} must be a sequence of 5 numbers, got {value!r}") from exc
     if arr.shape != (5,):
         raise ValueError(f"{name} must have shape (5,), got {arr.shape}")
@@ -104,13 +115,15 @@ def PeriodicLoad(angle: Sequence[float], table: Any, speed: float,  # noqa: N802
     phase : float
         Male angle at t = 0 (rad).
     """
-    a = np.ascontiguousarray(np.asarray(angle, dtype=float))
-    tab = np.asarray(table, dtype=float)
+    a = np.ascontiguousarray(_real_array(angle, "angle"))
+    tab = _real_array(table, "table")
     if a.ndim != 1:
         raise ValueError(f"angle must be one-dimensional, got shape {a.shape}")
     if tab.ndim != 2 or tab.shape[1] not in (5, 6):
         raise ValueError(f"table must have shape (n, 5) or (n, 6), got {tab.shape}")
     tab = np.ascontiguousarray(tab[:, :5])
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"angle must be finite, got {a.tolist()}")
     if period is None:
         if a.size < 2:
             raise ValueError(f"angle must have at least 2 entries, got {a.size}")

@@ -64,12 +64,21 @@ double Bearing::deflection_bound(const Vec5& d) const {
   return d.head<2>().norm() + std::abs(d[2]) + 0.5 * dm_ * d.tail<2>().norm();
 }
 
-namespace {
-void check_call(const Vec5& disp, double cage_angle) {
+void Bearing::check_call(const Vec5& disp, double cage_angle) const {
   require_finite_vector("disp", disp);
   require_finite("cage_angle", cage_angle);
+  // A rigid-ring displacement larger than the bearing itself is no input for a Hertzian
+  // contact model (and would overflow Q = K delta^n).
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(disp[i]) > dm_)
+      throw InvalidArgument("disp[" + std::to_string(i) + "] = " + detail::fmt(disp[i]) +
+                            " m is larger than the bearing's pitch diameter " +
+                            detail::fmt(dm_) + " m");
+  for (int i = 3; i < 5; ++i)
+    if (std::abs(disp[i]) > 1.0)
+      throw InvalidArgument("disp[" + std::to_string(i) + "] = " + detail::fmt(disp[i]) +
+                            " rad is not a small tilt (|tilt| must be at most 1 rad)");
 }
-}  // namespace
 
 Vec5 Bearing::loads(const Vec5& disp, double cage_angle) const {
   check_call(disp, cage_angle);
@@ -262,8 +271,17 @@ BallBearing::BallBearing(int n, double D, double dm, double ri, double ro, doubl
   // is a constant of the geometry; it is evaluated with the unloaded angle (the loaded angle
   // changes it by (r_i - D/2)(cos a_j - cos a_0), a relative 1e-4 effect).
   rj_ = 0.5 * dm + (ri - 0.5 * D) * std::cos(alpha0);
-  Ki_ = hertz::ball_contact_constant(hertz::ball_inner_curvature(D, ri, dm, alpha0));
-  Ko_ = hertz::ball_contact_constant(hertz::ball_outer_curvature(D, ro, dm, alpha0));
+  const auto ci = hertz::ball_inner_curvature(D, ri, dm, alpha0);
+  const auto co = hertz::ball_outer_curvature(D, ro, dm, alpha0);
+  for (const auto& [c, name, r] : {std::make_tuple(ci, "inner_groove_radius", ri),
+                                   std::make_tuple(co, "outer_groove_radius", ro)})
+    if (!(c.sum > 0.0) || !(c.difference >= 0.0 && c.difference < 0.9999))
+      throw InvalidArgument(std::string(name) + " = " + detail::fmt(r) +
+                            " m is too large for a Hertzian point contact with a ball of " +
+                            detail::fmt(D) + " m (conformity r/D = " + detail::fmt(r / D) +
+                            "; typical grooves have r/D of 0.51-0.54)");
+  Ki_ = hertz::ball_contact_constant(ci);
+  Ko_ = hertz::ball_contact_constant(co);
   K_ = hertz::combined_constant(Ki_, Ko_, 1.5);
 }
 

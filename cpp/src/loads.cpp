@@ -59,6 +59,9 @@ PeriodicLoad::PeriodicLoad(std::vector<double> angle,
 Vec5 PeriodicLoad::at(double t) const {
   const double a0 = angle_.front();
   double a = phase_ + speed_ * t - a0;
+  if (!std::isfinite(a))
+    throw InvalidArgument("the male angle phase + speed * t = " + detail::fmt(a + a0) +
+                          " rad at t = " + detail::fmt(t) + " s is not finite");
   a -= period_ * std::floor(a / period_);  // a in [0, period)
   a += a0;
   const auto n = angle_.size();

@@ -40,7 +40,11 @@ bool parse_double(const std::string& tok, double* v, bool allow_nan) {
   char* end = nullptr;
   errno = 0;
   const double x = std::strtod(tok.c_str(), &end);
-  if (end != tok.c_str() + tok.size() || errno == ERANGE || !std::isfinite(x)) return false;
+  // ERANGE with a finite result is an underflow to a subnormal (or zero): the value is exact
+  // enough and is what format_profile_text writes for such numbers, so accept it; an overflow
+  // gives +-HUGE_VAL and fails the finiteness test.
+  if (end != tok.c_str() + tok.size() || !std::isfinite(x)) return false;
+  if (errno == ERANGE && std::abs(x) >= 1.0) return false;
   *v = x;
   return true;
 }

@@ -67,6 +67,8 @@ class Bearing {
   // Positive sizes, pitch circle larger than the element, clearance smaller than the element,
   // and the elements fit on the pitch circle; messages name e.g. "roller_diameter".
   void check_element_geometry(const char* element, const char* count) const;
+  // Arguments of the public per-call functions: finite, and no larger than the bearing.
+  void check_call(const Vec5& disp, double cage_angle) const;
   int n_;
   double D_, dm_, rc_;
   std::vector<double> base_c_, base_s_;

@@ -65,7 +65,6 @@ struct SimulationStats {
   double wall_time = 0.0;
 };
 
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct SimulationResult {
   std::vector<double> time;

@@ -13,6 +13,9 @@ using Mat5 = Eigen::Matrix<double, 5, 5>;
 using Vec10 = Eigen::Matrix<double, 10, 1>;
 using Mat10 = Eigen::Matrix<double, 10, 10>;
 
+// Row-major dynamic matrix: results handed to numpy are C-contiguous.
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace screwdyn

@@ -414,3 +414,26 @@ def test_coupled_bearing_forces_match_ideal_for_slow_loads() -> None:
     assert_allclose(cmp_.peak_ratio[:, :2], 1.0, rtol=1e-2)
     err = np.abs(cmp_.coupled[:, :, :2] - cmp_.ideal[:, :, :2]).max()
     assert err < 1e-2 * np.abs(cmp_.ideal).max()
+
+
+def test_parameter_study_trends_of_figures_13_14() -> None:
+    # Oracle: the paper's stated trends (section 3) and scaling -- f_b rises with the number of
+    # rollers while f_z stays (within 5%); f_b falls with the rotor mass roughly as m^-1/2.
+    from screwdyn.studies import parameter_study
+
+    load = cases.paper1997_impulse()
+
+    def with_rollers(n: float) -> screwdyn.RotorSystem:
+        s = cases.paper1997_system()
+        rb = screwdyn.RollerBearing(int(n), 6.5e-3, 6.5e-3, 39e-3)
+        return s.replace(supports=[(rb, 79.5e-3), (rb, -72e-3), s.supports[2]])
+
+    def with_mass(m: float) -> screwdyn.RotorSystem:
+        s = cases.paper1997_system()
+        return s.replace(rotor=screwdyn.Rotor(m, s.rotor.inertia, s.rotor.polar_inertia))
+
+    rollers = parameter_study(with_rollers, [8, 16], load, t_end=0.02)
+    assert rollers["f_b"][1] > 1.2 * rollers["f_b"][0]
+    assert_allclose(rollers["f_z"][1], rollers["f_z"][0], rtol=0.05)
+    mass = parameter_study(with_mass, [1.0, 4.0], load, t_end=0.02)
+    assert_allclose(mass["f_b"][0] / mass["f_b"][1], 2.0, rtol=0.1)

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from .geometry import Profile, SealLine
 
 __all__ = ["BearingReactions", "CompressionLoads", "Compressor"]
@@ -208,6 +208,9 @@ class Compressor:
             if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
                 raise TypeError(f"{name} must be a number, got {type(v).__name__}")
             object.__setattr__(self, name, float(v))
+        if self.polytropic_index > 10.0:  # positivity and finiteness: checked by the engine
+            raise ValueError("polytropic_index must be at most 10 (air: 1.4), got "
+                             f"{self.polytropic_index}")
         if self.unsealed not in ("interpolate", "end-planes"):
             raise ValueError(
                 f"unsealed must be 'interpolate' or 'end-planes', got {self.unsealed!r}"
@@ -303,7 +306,9 @@ class Compressor:
             0: exact integration along each helical line; m > 0: composite trapezoid with m
             intervals (eqs 16-17).  In theta the trapezoid rules (16), (19) are always used.
         """
-        angle, male, female = self._model.loads(int(n_angles), str(derivative), int(z_intervals))
+        n_angles = _checks.integer(n_angles, "n_angles")  # ranges: checked by the engine
+        z_intervals = _checks.integer(z_intervals, "z_intervals")
+        angle, male, female = self._model.loads(n_angles, str(derivative), z_intervals)
         return CompressionLoads(angle=_ro(angle), male=_ro(male), female=_ro(female),
                                 derivative=str(derivative), z_intervals=int(z_intervals))
 

@@ -13,7 +13,7 @@ from typing import Union
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from ._core import Profile, SealLine
 
 __all__ = [
@@ -84,7 +84,9 @@ def generate_rotors(
         raise ValueError(f"lobe_radius must be positive and finite, got {lobe_radius!r}")
     aspect = 1.0 if family == "symmetric-circular" else float(lobe_aspect)
     male, female, _, _, _ = _core.generate_symmetric_circular(
-        int(male_lobes), int(female_lobes), float(center_distance), r0, int(points_per_lobe),
+        _checks.integer(male_lobes, "male_lobes", 1),
+        _checks.integer(female_lobes, "female_lobes", 1),
+        float(center_distance), r0, _checks.integer(points_per_lobe, "points_per_lobe", 1),
         aspect,
     )
     return male, female

@@ -737,8 +737,6 @@ KNOWN_GAPS: list[tuple[str, Callable[[], Any]]] = [
      lambda: sd.Profile.from_polar([0.0, 1e-320, 2e-320], [1.0, 2.0, 1.0]).dradius()),
     ("Profile.from_polar radius 1e308 -> inf area_polar",
      lambda: sd.Profile.from_polar([0.0, 0.1, 0.2], [1e308] * 3).area_polar()),
-    ("Compressor(polytropic_index=1e300).pressure_curve -> inf",
-     lambda: compressor().replace(polytropic_index=1e300).pressure_curve()[1]),
 ]
 
 
@@ -755,13 +753,6 @@ def test_known_gap_non_finite(name: str, call: Callable[[], Any]) -> None:
 
 
 SILENT_ACCEPT: list[tuple[str, Callable[[], Any]]] = [
-    ("generate_rotors(inf, 6) raises OverflowError",
-     lambda: sd.generate_rotors(math.inf, 6, 0.05, points_per_lobe=64)),
-    ("generate_rotors(5.9, 6) uses 5 lobes",
-     lambda: sd.generate_rotors(5.9, 6, 0.05, points_per_lobe=64)),
-    ("generate_rotors('5', 6) accepts a string",
-     lambda: sd.generate_rotors("5", 6, 0.05, points_per_lobe=64)),
-    ("compression_loads(n_angles=5.7) uses 5", lambda: compressor().compression_loads(5.7)),
 ]
 
 
@@ -816,6 +807,15 @@ def test_subnormal_round_trip(tmp_path: Path) -> None:
 
 
 FIXED_GAPS: list[tuple[str, Callable[[], Any]]] = [
+    ("Compressor(polytropic_index=1e300).pressure_curve -> inf",
+     lambda: compressor().replace(polytropic_index=1e300).pressure_curve()[1]),
+    ("generate_rotors(inf, 6) raises OverflowError",
+     lambda: sd.generate_rotors(math.inf, 6, 0.05, points_per_lobe=64)),
+    ("generate_rotors(5.9, 6) uses 5 lobes",
+     lambda: sd.generate_rotors(5.9, 6, 0.05, points_per_lobe=64)),
+    ("generate_rotors('5', 6) accepts a string",
+     lambda: sd.generate_rotors("5", 6, 0.05, points_per_lobe=64)),
+    ("compression_loads(n_angles=5.7) uses 5", lambda: compressor().compression_loads(5.7)),
     ("BallBearing.element_loads([0,0,1e200,0,0]) -> inf",
      lambda: sd.bearings.qj205().element_loads([0.0, 0.0, 1e200, 0.0, 0.0])),
     ("PeriodicLoad(speed=1e308).at(1e10) -> NaN",

@@ -752,19 +752,6 @@ def test_known_gap_non_finite(name: str, call: Callable[[], Any]) -> None:
     assert np.all(np.isfinite(np.asarray(out, dtype=float))), name
 
 
-SILENT_ACCEPT: list[tuple[str, Callable[[], Any]]] = [
-]
-
-
-@pytest.mark.parametrize("name,call", SILENT_ACCEPT, ids=[g[0] for g in SILENT_ACCEPT])
-@pytest.mark.xfail(strict=True, reason="known gap: bad value accepted silently "
-                                       "(reproducer in the test id; see docs/input-checks.md)")
-def test_known_gap_silent_accept(name: str, call: Callable[[], Any]) -> None:
-    # Oracle: API.md "bad input raises ValueError/TypeError naming the argument".
-    with pytest.raises((ValueError, TypeError)):
-        call()
-
-
 def test_bearing_matrices_are_c_contiguous() -> None:
     # Oracle: API.md "Results are numpy arrays (float64, C-contiguous)".
     rb, bb, _ = bearings()

@@ -437,3 +437,17 @@ def test_parameter_study_trends_of_figures_13_14() -> None:
     assert_allclose(rollers["f_z"][1], rollers["f_z"][0], rtol=0.05)
     mass = parameter_study(with_mass, [1.0, 4.0], load, t_end=0.02)
     assert_allclose(mass["f_b"][0] / mass["f_b"][1], 2.0, rtol=0.1)
+
+
+def test_equilibrium_with_clearance_takes_up_the_play() -> None:
+    # Oracle: geometry -- with radial clearance c the loaded rotor moves at least c further
+    # in x than without (the rollers only touch after the play is taken up), and the
+    # equilibrium still balances the load.
+    f = cases.PAPER1997_IMPULSE
+    q0 = cases.paper1997_system().equilibrium(f)
+    for c in (1e-6, 2e-5):
+        s = cases.paper1997_system(radial_clearance=c)
+        q = s.equilibrium(f)
+        assert -q[0] > -q0[0] + 0.9 * c
+        assert_allclose(s.bearing_force(q)[0] + s._core.external_force(f), 0.0,
+                        atol=1e-8 * np.abs(f).max())

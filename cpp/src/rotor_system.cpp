@@ -152,17 +152,22 @@ Vec5 RotorSystem::equilibrium(const Vec5& load, double t) const {
   Mat5 knom = Mat5::Zero();
   for (const auto& s : supports_) {
     // nominal stiffness: each bearing probed at a small reference deflection in each direction
+    // (secant stiffness at the first probe deflection that closes a contact: clearance
+    // turns into a larger play in other directions, e.g. axial play of an angular contact)
     Vec5 kd = Vec5::Zero();
-    const double ref = s.bearing->radial_clearance() + 1e-6;
+    const double ref0 = s.bearing->radial_clearance() + 1e-6;
     ElementTrig tr;
     s.bearing->element_trig(0.0, tr);
     for (int i = 0; i < 5; ++i) {
-      Vec5 d = Vec5::Zero();
-      d[i] = (i < 3 ? ref : ref / (0.5 * s.bearing->pitch_diameter()));
-      Vec5 f;
-      Mat5 k;
-      s.bearing->evaluate(d, tr, f, &k);
-      kd[i] = std::abs(f[i]) / std::abs(d[i]);
+      for (double ref = ref0; ref <= 0.05 * s.bearing->element_diameter() && kd[i] == 0.0;
+           ref *= 2.0) {
+        Vec5 d = Vec5::Zero();
+        d[i] = (i < 3 ? ref : ref / (0.5 * s.bearing->pitch_diameter()));
+        Vec5 f;
+        Mat5 k;
+        s.bearing->evaluate(d, tr, f, &k);
+        kd[i] = std::abs(f[i]) / std::abs(d[i]);
+      }
     }
     knom += detail::station_congruence(s.position, Mat5(kd.asDiagonal()));
   }

@@ -101,15 +101,44 @@ def test_axial_force_and_torque_identity(comp) -> None:
     assert_allclose(ld.female[:, 5], ld.female[:, 2] / (k * 6 / 7), rtol=1e-12)
 
 
+def _rotor_tables(comp: screwdyn.Compressor, side: int) -> dict:
+    d = comp._model.side(side)
+    nl = d["lobes"]
+    j = np.arange(nl)[:, None]
+    return dict(d, th=(d["theta"][None, :] + 2 * np.pi / nl * j).ravel(),
+                r=np.tile(d["radius"], nl),
+                sig=(d["sigma"][None, :] + d["shift"] * j).ravel(),
+                smin=(d["sigma_min"][None, :] + d["shift"] * j).ravel())
+
+
+def _column_owner_psi(comp: screwdyn.Compressor, other: int, angle: np.ndarray,
+                      rho: np.ndarray, theta_m: float) -> np.ndarray:
+    """Cycle angle of the gas column of rotor `other` at fixed-frame polar angle `angle`
+    (about its own centre) and male phase rho = theta_m + kappa_m z: the table point nearest
+    in angle, its chamber from its seal crossings (all lines split, unsealed="interpolate")."""
+    t = _rotor_tables(comp, other)
+    table = angle - t["rate"] * rho  # rotor-frame angle: the section is turned by rate * rho
+    th = t["th"]
+    u = np.mod(table - th[0], 2 * np.pi) + th[0]
+    i = np.clip(np.searchsorted(th, u), 1, th.size)
+    right = np.where(i == th.size, th[0] + 2 * np.pi, th[np.minimum(i, th.size - 1)])
+    i = np.where(right - u < u - th[i - 1], i % th.size, i - 1)
+    k = np.floor((rho - t["sig"][i]) / t["period"])
+    return theta_m - t["smin"][i] - k * t["period"] + t["offset"]
+
+
 def _mesh_loads(comp: screwdyn.Compressor, side: int, theta_m: float, nz: int) -> np.ndarray:
-    """Second method: p times the area vector of a triangulated helical surface."""
+    """Second method: p times the area vector of a triangulated helical surface.  A triangle
+    beyond the cusp chord (in the other rotor's half of the housing) is wetted by the other
+    rotor's gas column and takes that column's chamber pressure (docs/loads.md)."""
     d = comp._model.side(side)
     n, nl = len(d["theta"]), d["lobes"]
-    j = np.arange(nl)[:, None]
-    th = (d["theta"][None, :] + 2 * np.pi / nl * j).ravel()
-    r = np.tile(d["radius"], nl)
-    sig = (d["sigma"][None, :] + d["shift"] * j).ravel()
-    smin = (d["sigma_min"][None, :] + d["shift"] * j).ravel()
+    t = _rotor_tables(comp, side)
+    th, r, sig, smin = t["th"], t["r"], t["sig"], t["smin"]
+    a_c = comp.center_distance
+    rmo = comp._model.side(0)["bore_radius"]
+    rfo = comp._model.side(1)["bore_radius"]
+    xc = (a_c ** 2 + rmo ** 2 - rfo ** 2) / (2 * a_c)
     th = np.r_[th, th[0] + 2 * np.pi]
     r = np.r_[r, r[0]]
     z = np.linspace(-comp.length, 0.0, nz + 1)
@@ -136,7 +165,14 @@ def _mesh_loads(comp: screwdyn.Compressor, side: int, theta_m: float, nz: int) -
         q = np.where(q == n * nl, 0, q)
         rho = theta_m + comp.wrap_angle / comp.length * cen[..., 2]
         k = np.floor((rho - sig[q]) / d["period"])
-        pr = pressure(theta_m - smin[q] - k * d["period"] + d["offset"])
+        psi_own = theta_m - smin[q] - k * d["period"] + d["offset"]
+        # fixed-frame centroid (the rotor's own centre at the origin; female centre at (A, 0))
+        x_abs = cen[..., 0] + (a_c if side == 1 else 0.0)
+        beyond = x_abs > xc if side == 0 else x_abs < xc
+        other = 1 - side
+        ang = np.arctan2(cen[..., 1], x_abs - (a_c if other == 1 else 0.0))
+        psi_oth = _column_owner_psi(comp, other, ang, rho, theta_m)
+        pr = pressure(np.where(beyond, psi_oth, psi_own))
         force = -pr[..., None] * area
         out[:3] += force.sum(axis=(0, 1))
         out[3:] += np.cross(cen, force).sum(axis=(0, 1))
@@ -233,13 +269,74 @@ def test_to_periodic_load(comp) -> None:
     assert load is not None
 
 
-@pytest.mark.xfail(strict=True, reason="open issue: female chamber pairing of the symmetric "
-                   "circular profile (docs/loads.md, 'Open issue'); shaft work is 1.25x p-V work")
+def _shaft_work(c: screwdyn.Compressor, n_angles: int = 361) -> float:
+    ld = c.compression_loads(n_angles=n_angles)
+    ratio = c.male.lobes / c.female.lobes
+    # the female turns at -N_m/N_f of the male speed: work = int (Mz_m - ratio Mz_f) d theta_m
+    mz = ld.male[:, 5] - ratio * ld.female[:, 5]
+    return -c.male.lobes * float(np.sum(0.5 * (mz[1:] + mz[:-1]) * np.diff(ld.angle)))
+
+
 def test_energy_balance_shaft_work_equals_pv_work() -> None:
     # Oracle: energy conservation -- over one revolution the work of the gas torques on both
-    # rotors equals the indicated (p-V) work of the N_m chambers.
+    # rotors equals the indicated (p-V) work of the N_m chambers (rigid rotors, quasi-static
+    # gas; the blow-hole partitions leave about 2 %, docs/loads.md).  It was 1.26 before the
+    # surfaces beyond the cusp chord took the pressure of the gas column that wets them.
     c = screwdyn.cases.paper1997_compressor(points_per_lobe=500)
-    ld = c.compression_loads(n_angles=361)
-    mz = ld.male[:, 5] - 6 / 7 * ld.female[:, 5]
-    shaft = -6 * float(np.sum(0.5 * (mz[1:] + mz[:-1]) * np.diff(ld.angle)))
-    assert_allclose(shaft, c.indicated_work, rtol=0.05)
+    assert_allclose(_shaft_work(c), c.indicated_work, rtol=0.05)
+
+
+@pytest.mark.parametrize("lobes", [(4, 5), (5, 6), (4, 6)])
+def test_energy_balance_other_lobe_combinations(lobes) -> None:
+    # Oracle: energy conservation as above, for generated pairs of other lobe combinations
+    # (same size, ports and pressures as the paper case).
+    nm, nf = lobes
+    male, female = screwdyn.generate_rotors(nm, nf, 0.036, points_per_lobe=400)
+    c = screwdyn.Compressor(male=male, female=female, center_distance=0.036, length=L,
+                            wrap_angle=3.7385, suction_close=np.radians(427.0),
+                            discharge_open=np.radians(488.0), p_suction=310e3,
+                            p_discharge=1048e3)
+    assert_allclose(_shaft_work(c, 241), c.indicated_work, rtol=0.05)
+
+
+def test_surfaces_beyond_the_chord_carry_the_wetting_column_pressure(comp) -> None:
+    # Oracle: independent re-implementation -- the gas torque Mz = sum_lines w R R' int p dz
+    # evaluated in numpy on a fine axial grid, with each cell's pressure from the chamber of
+    # its own line or, beyond the cusp chord, of the other rotor's gas column (nearest table
+    # point at the same fixed-frame angle); agrees with the engine's exact integrals.  With
+    # the own-line pressure everywhere the torques differ by much more (the old rule).
+    angle, male, female = comp._model.loads(7, "central", 0)
+    psi, vol = comp.volume_curve()
+    _, pcurve = comp.pressure_curve()
+
+    def pressure(ps: np.ndarray) -> np.ndarray:
+        return np.where(ps <= comp.suction_close, comp.p_suction,
+                        np.where(ps >= comp.discharge_open, comp.p_discharge,
+                                 np.interp(ps, psi, pcurve)))
+
+    a_c = comp.center_distance
+    rmo, rfo = (comp._model.side(s)["bore_radius"] for s in (0, 1))
+    xc = (a_c ** 2 + rmo ** 2 - rfo ** 2) / (2 * a_c)
+    nz = 2000
+    z = -L + (np.arange(nz) + 0.5) * L / nz
+    for side, eq in ((0, male), (1, female)):
+        t = _rotor_tables(comp, side)
+        prof = comp.male if side == 0 else comp.female
+        b5 = np.tile(t["weight"] * t["radius"] * prof.dradius(), t["lobes"])
+        for ia in (1, 4):
+            tm = angle[ia]
+            rho = tm + comp.wrap_angle / L * z
+            g = t["th"][:, None] + t["rate"] * rho[None, :]
+            k = np.floor((rho[None, :] - t["sig"][:, None]) / t["period"])
+            own = tm - t["smin"][:, None] - k * t["period"] + t["offset"]
+            x = t["r"][:, None] * np.cos(g) + (a_c if side == 1 else 0.0)
+            y = t["r"][:, None] * np.sin(g)
+            beyond = x > xc if side == 0 else x < xc
+            other = 1 - side
+            ang = np.arctan2(y, x - (a_c if other == 1 else 0.0))
+            oth = _column_owner_psi(comp, other, ang, np.broadcast_to(rho, ang.shape), tm)
+            mz_new = np.sum(b5[:, None] * pressure(np.where(beyond, oth, own))) * L / nz
+            mz_old = np.sum(b5[:, None] * pressure(own)) * L / nz
+            scale = abs(eq[ia, 5])
+            assert abs(mz_new - eq[ia, 5]) < 0.01 * scale, (side, ia, mz_new, eq[ia, 5])
+            assert abs(mz_old - eq[ia, 5]) > 0.03 * scale, (side, ia, mz_old, eq[ia, 5])

@@ -386,6 +386,41 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
     const int j = std::min(np - 1, static_cast<int>(r));
     return ptab[j] + (r - j) * (ptab[j + 1] - ptab[j]);
   };
+  // Chamber label of the gas column that owns a point in the other rotor's half of the
+  // housing.  The volume gives the gas between the rotors to the male columns on the male side
+  // of the cusp chord and to the female columns on the female side; a rotor surface beyond
+  // the chord (male lobe tips on the female side, female lands on the male side) has a column
+  // of zero length and is wetted by the other rotor's column, so it carries that column's
+  // chamber pressure (its own point label would be another chamber: the two rotors' labels
+  // change by different periods, 2pi and 2pi N_f/N_m, across the mesh).  Without this the gas
+  // torques do not match the p-V work (docs/loads.md, "Energy balance").
+  const double A = g.center_distance, ratio = g.ratio();
+  const double Rmo = seal_.male().max_radius(), Rfo = seal_.female().max_radius();
+  const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
+  struct OtherTab {
+    const Profile* p;
+    const ChamberSide* s;
+  };
+  const OtherTab tabs[2] = {{&seal_.male(), &male_}, {&seal_.female(), &female_}};
+  // chamber psi of the line of point (table angle th, any copy) of rotor `o` at male phase rho
+  auto column_psi = [&](int o, double th, double rho, double tm) {
+    const Profile& p = *tabs[o].p;
+    const ChamberSide& s = *tabs[o].s;
+    const int n = p.size(), N = p.lobes();
+    double red;
+    int i = p.locate(th, &red);
+    int c = static_cast<int>(std::lround((th - red) / p.pitch()));
+    const double tnext = i + 1 < n ? p.theta()[i + 1] : p.theta()[0] + p.pitch();
+    if (tnext - red < red - p.theta()[i]) {
+      if (++i == n) i = 0, ++c;
+    }
+    c = ((c % N) + N) % N;
+    const double sig = s.sigma[i] + c * s.shift, smin = s.sigma_min[i] + c * s.shift;
+    const double k = s.sealed[i] ? std::floor((rho - sig) / s.period)
+                                 : std::floor((tm - sig - 0.5 * tau_) / s.period);
+    return tm - smin - k * s.period + s.offset;
+  };
+  constexpr int kSub = 4;  // coarse intervals of a line's stretch beyond the chord
   for (int side = 0; side < 2; ++side) {
     const ChamberSide& s = side == 0 ? male_ : female_;
     const Profile& p = side == 0 ? seal_.male() : seal_.female();
@@ -410,6 +445,8 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
       }
     const double sL = std::sin(-kap * L_), cL = std::cos(-kap * L_);
     const double ik = 1.0 / kap, iP = 1.0 / P, Lt = L_ / tau_;
+    // distance from the own centre to the cusp chord, and the direction of the other centre
+    const double dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
     LoadMatrix& res = side == 0 ? out.male : out.female;
     std::vector<double> tmv(n_angles), stv(n_angles), ctv(n_angles), acc(6 * n_angles, 0.0);
     for (int ia = 0; ia < n_angles; ++ia) {
@@ -476,6 +513,63 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
             add_segment_trap(a, po * w, R, Rp, kap, gl, -L_, zs, m);
           } else {
             add_segment_trap(a, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
+          }
+        }
+        if (!(R > dc)) continue;
+        // Stretches of this line beyond the cusp chord: polar angle (about the own centre, from
+        // the direction of the other centre) within +-acos(dc/R).
+        const double half = std::acos(dc / R);
+        const double phi0 = p.theta()[i] + (q / n) * p.pitch() + rate * tm - cdir;  // at z = 0
+        const double pa = phi0 - kap * L_, lo = std::min(pa, phi0), hi = std::max(pa, phi0);
+        const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
+        for (double nw = std::ceil((lo - half) / (2 * kPi)); nw * 2 * kPi - half < hi; nw += 1) {
+          const double f1 = std::max(lo, nw * 2 * kPi - half), f2 = std::min(hi, nw * 2 * kPi + half);
+          if (!(f2 > f1)) continue;
+          double za = (f1 - phi0) / kap, zb = (f2 - phi0) / kap;
+          if (za > zb) std::swap(za, zb);
+          za = std::max(za, -L_), zb = std::min(zb, 0.0);
+          // The other rotor's label is piecewise constant along the stretch: coarse nodes,
+          // then bisection for the position of each change (to 1e-4 of the stretch).
+          auto label_at = [&](double zq) {
+            const double gq = phi0 + kap * zq + cdir, rho = tm + zq * tau_ / L_;
+            const double sq = std::sin(gq), cq = std::cos(gq);
+            return side == 0 ? column_psi(1, std::atan2(R * sq, R * cq - A) + ratio * rho, rho, tm)
+                             : column_psi(0, std::atan2(R * sq, A + R * cq) - rho, rho, tm);
+          };
+          auto piece = [&](double z1, double z2, double psi_o) {
+            if (!(z2 > z1)) return;
+            const double poth = pressure(psi_o);
+            auto add = [&](double u1, double u2, double pown) {
+              if (!(u2 > u1) || poth == pown) return;
+              const double g1 = phi0 + kap * u1 + cdir, g2 = phi0 + kap * u2 + cdir;
+              add_segment(a, (poth - pown) * w, R, Rp, kap,
+                          end_terms(u1, std::sin(g1), std::cos(g1), kap),
+                          end_terms(u2, std::sin(g2), std::cos(g2), kap));
+            };
+            if (cross && zs > z1 && zs < z2) {
+              add(z1, zs, po_line);
+              add(zs, z2, pn);
+            } else {
+              add(z1, z2, (cross && 0.5 * (z1 + z2) < zs) ? po_line : pn);
+            }
+          };
+          const double h = (zb - za) / kSub;
+          double zl = za, pl = label_at(za);
+          for (int j = 1; j <= kSub; ++j) {
+            const double zr = j == kSub ? zb : za + j * h, pr = label_at(zr);
+            if (std::abs(pr - pl) < 1e-9) {
+              piece(zl, zr, pl);
+            } else {
+              double u = zl, v = zr;
+              for (int it = 0; it < 14; ++it) {
+                const double mid = 0.5 * (u + v);
+                if (std::abs(label_at(mid) - pl) < 1e-9) u = mid; else v = mid;
+              }
+              const double zj = 0.5 * (u + v);
+              piece(zl, zj, pl);
+              piece(zj, zr, pr);
+            }
+            zl = zr, pl = pr;
           }
         }
       }

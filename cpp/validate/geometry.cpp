@@ -119,6 +119,9 @@ void validate_geometry(Report& r) {
     const double b = ld.male(i + 1, 5) - 6.0 / 7 * ld.female(i + 1, 5);
     ws -= 0.5 * (a + b) * (ld.angle[i + 1] - ld.angle[i]);
   }
-  r.info("shaft work from Mz per rev (J)", 6 * ws,
-         "vs indicated work above: open issue, see docs/loads.md");
+  // Oracle: energy conservation (rigid rotors, quasi-static gas) -- the gas torques' work
+  // equals the indicated p-V work; the residual comes from the blow-hole partitions
+  // (docs/loads.md, "Energy balance").
+  r.check("shaft work from Mz per rev (J)", 6 * ws, c.indicated_work(), 0.05,
+          "energy: = indicated p-V work");
 }

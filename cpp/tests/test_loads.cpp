@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "screwdyn/compression.hpp"
@@ -57,4 +58,28 @@ TEST_CASE("paper-like case: periodic loads, Mz = -Fz/kappa, statics of the react
   CHECK(c.pressure_before_discharge() < 1048e3);  // under-compression
   CHECK_THROWS_AS(c.loads(1), InvalidArgument);
   CHECK_THROWS_AS(simple_support_reactions(ld.male, 0.1, 0.1), InvalidArgument);
+}
+
+TEST_CASE("energy balance: gas-torque work equals the indicated p-V work (4/5 and 6/7)") {
+  // Oracle: energy conservation for rigid rotors and quasi-static gas -- over one revolution
+  // N_m * int (Mz_m - (N_m/N_f) Mz_f) d theta_m = -(indicated work); 5 % covers the blow-hole
+  // partitions (docs/loads.md, "Energy balance").  The old own-line rule gave 1.29 (4/5) and
+  // 1.31 (6/7) at these 300 points/lobe.
+  for (const auto lobes : {std::pair<int, int>{4, 5}, std::pair<int, int>{6, 7}}) {
+    const double A = 0.036;
+    const int nm = lobes.first, nf = lobes.second;
+    const auto g = generate_symmetric_circular(nm, nf, A, -1.0, 300);
+    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{nm, nf, A}), 0.096,
+                       3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+    const auto ld = c.loads(181);
+    const double ratio = double(nm) / nf;
+    double w = 0.0;
+    for (int i = 0; i + 1 < 181; ++i) {
+      const double a = ld.male(i, 5) - ratio * ld.female(i, 5);
+      const double b = ld.male(i + 1, 5) - ratio * ld.female(i + 1, 5);
+      w -= 0.5 * (a + b) * (ld.angle[i + 1] - ld.angle[i]);
+    }
+    CAPTURE(nm);
+    CHECK(nm * w == doctest::Approx(c.indicated_work()).epsilon(0.05));
+  }
 }

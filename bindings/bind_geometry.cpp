@@ -181,13 +181,14 @@ void bind_geometry(py::module_& m) {
 
   py::class_<Compressor>(m, "CompressorModel", "Chambers, cycle and compression loads (engine).")
       .def(py::init([](const SealLine& seal, double L, double tau, double spc, double dpo, double ps,
-                       double pd, double n, double step, bool interp) {
+                       double pd, double n, double step, bool interp, bool loc) {
              py::gil_scoped_release rel;
-             return new Compressor(seal, L, tau, spc, dpo, ps, pd, n, step, interp);
+             return new Compressor(seal, L, tau, spc, dpo, ps, pd, n, step, interp, loc);
            }),
            py::arg("seal"), py::arg("length"), py::arg("wrap_angle"), py::arg("suction_close"),
            py::arg("discharge_open"), py::arg("p_suction"), py::arg("p_discharge"),
-           py::arg("polytropic_index"), py::arg("angle_step"), py::arg("interpolate_unsealed") = true)
+           py::arg("polytropic_index"), py::arg("angle_step"), py::arg("interpolate_unsealed") = true,
+           py::arg("split_line_of_centres") = false)
       .def_property_readonly("cycle_angle", [](const Compressor& c) { return to_array(c.cycle_angle()); })
       .def_property_readonly("volume", [](const Compressor& c) { return to_array(c.volume()); })
       .def_property_readonly("male_volume", [](const Compressor& c) { return to_array(c.male_volume()); })

@@ -180,6 +180,12 @@ class Compressor:
         blow-hole region): ``"interpolate"`` (default) splits them at the seal angle
         interpolated from the neighbours, consistent with the volume; ``"end-planes"`` is the
         paper's rule, the whole line belongs to the chamber holding its mid-length point.
+    chamber_split : str
+        Where a helical line changes chamber: ``"seal"`` (default) at its seal angle (the
+        paper's eq 13; exact for a sealing profile); ``"line-of-centres"`` where it crosses the
+        plane through both axes, for every point (a fixed partition; every contact of the
+        symmetric circular family lies on it, and the gas-torque work then matches the p-V
+        work to 0.3-0.6 %, docs/loads.md).  ``unsealed`` does not apply then.
 
     The housing bores are the rotors' outer circles.  Instances are immutable; use
     :meth:`replace` for variants.
@@ -198,6 +204,7 @@ class Compressor:
     seal: SealLine | None = None
     angle_step: float = float(np.radians(0.5))
     unsealed: str = "interpolate"
+    chamber_split: str = "seal"
     _model: Any = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -212,6 +219,9 @@ class Compressor:
             raise ValueError(
                 f"unsealed must be 'interpolate' or 'end-planes', got {self.unsealed!r}"
             )
+        if self.chamber_split not in ("seal", "line-of-centres"):
+            raise ValueError("chamber_split must be 'seal' or 'line-of-centres', got "
+                             f"{self.chamber_split!r}")
         if not isinstance(self.male, Profile) or not isinstance(self.female, Profile):
             raise TypeError("male and female must be screwdyn.Profile objects")
         seal = self.seal
@@ -222,7 +232,8 @@ class Compressor:
         model = _core.CompressorModel(seal, self.length, self.wrap_angle, self.suction_close,
                                       self.discharge_open, self.p_suction, self.p_discharge,
                                       self.polytropic_index, self.angle_step,
-                                      self.unsealed == "interpolate")
+                                      self.unsealed == "interpolate",
+                                      self.chamber_split == "line-of-centres")
         object.__setattr__(self, "_model", model)
         object.__setattr__(self, "_seal", seal)
 

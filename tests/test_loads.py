@@ -340,3 +340,23 @@ def test_surfaces_beyond_the_chord_carry_the_wetting_column_pressure(comp) -> No
             scale = abs(eq[ia, 5])
             assert abs(mz_new - eq[ia, 5]) < 0.01 * scale, (side, ia, mz_new, eq[ia, 5])
             assert abs(mz_old - eq[ia, 5]) > 0.03 * scale, (side, ia, mz_old, eq[ia, 5])
+
+
+def test_energy_balance_line_of_centres_split_closes_to_one_percent() -> None:
+    # Oracle: energy conservation -- with every helical line split where it crosses the plane
+    # of the axes (a fixed partition between the chambers, so no partition does work) the
+    # gas-torque work equals the p-V work up to the volume's hidden-gas approximation (0.4 %);
+    # 1 % here, against 1-3 % for the seal-angle split with its moving blow-hole partitions.
+    c = screwdyn.cases.paper1997_compressor(points_per_lobe=500).replace(
+        chamber_split="line-of-centres")
+    assert_allclose(_shaft_work(c), c.indicated_work, rtol=0.01)
+    # the split moves torque between the rotors (the blow-hole gas is assigned differently)
+    # but not the total: the female then carries a positive torque, about 0.7 of the male's
+    ld = c.compression_loads(n_angles=31)
+    assert ld.female[:, 5].mean() > 0.3 * abs(ld.male[:, 5].mean())
+
+
+def test_chamber_split_argument_is_validated() -> None:
+    # Oracle: validation names the argument and the allowed values.
+    with pytest.raises(ValueError, match="chamber_split must be 'seal' or 'line-of-centres'"):
+        screwdyn.cases.paper1997_compressor(points_per_lobe=100).replace(chamber_split="x")

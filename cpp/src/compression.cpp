@@ -83,9 +83,9 @@ inline void add_segment_trap(double* out, double pw, double R, double Rp, double
 }  // namespace
 
 Compressor::Compressor(SealLine seal, double length, double wrap, double spc, double dpo,
-                       double ps, double pd, double n, double step, bool interp)
+                       double ps, double pd, double n, double step, bool interp, bool loc)
     : seal_(std::move(seal)), L_(length), tau_(wrap), spc_(spc), dpo_(dpo), ps_(ps), pd_(pd),
-      n_(n), step_(step), interp_(interp) {
+      n_(n), step_(step), interp_(interp || loc), loc_(loc) {
   require_positive("length", L_);
   require_positive("wrap_angle", tau_);
   require_finite("suction_close", spc_);
@@ -169,10 +169,18 @@ void Compressor::build_side(ChamberSide& s, bool is_male) {
   std::vector<double> gs(n, std::nan(""));
   std::vector<char> ok(n, 0);
   double prev = std::nan("");
+  // Line-of-centres split: the male rotation at which the point crosses the plane of the axes
+  // (male: polar angle 0; female: polar angle pi about its centre).
+  int ntouched = 0;
+  std::vector<double> split(raw.begin(), raw.end());
+  for (int i = 0; i < n; ++i) {
+    if (std::isfinite(raw[i])) ++ntouched;
+    if (loc_) split[i] = is_male ? -p.theta()[i] : (p.theta()[i] - kPi) / ratio;
+  }
   for (int k = 0; k < n; ++k) {
     const int i = (s.tip + k) % n, c = (s.tip + k) / n;
-    if (!std::isfinite(raw[i])) continue;
-    double v = raw[i] + c * s.shift;
+    if (!std::isfinite(split[i])) continue;
+    double v = split[i] + c * s.shift;
     if (std::isfinite(prev)) v += P * std::round((prev - v) / P);
     gs[k] = prev = v;
     ok[k] = 1;
@@ -181,7 +189,7 @@ void Compressor::build_side(ChamberSide& s, bool is_male) {
   double smin = std::numeric_limits<double>::infinity(), smax = -smin;
   for (int k = 0; k < n; ++k)
     if (ok[k]) ++nok, smin = std::min(smin, gs[k]), smax = std::max(smax, gs[k]);
-  if (nok < 2)
+  if (nok < 2 || ntouched < 2)
     throw InvalidArgument(std::string("the seal line touches fewer than 2 points of the ") +
                           (is_male ? "male" : "female") + " profile: no chambers can be formed");
   // unsealed points: seal angle interpolated between sealed neighbours (chamber assignment)

@@ -83,3 +83,21 @@ TEST_CASE("energy balance: gas-torque work equals the indicated p-V work (4/5 an
     CHECK(nm * w == doctest::Approx(c.indicated_work()).epsilon(0.05));
   }
 }
+
+TEST_CASE("energy balance with the line-of-centres split: within 1 %") {
+  // Oracle: energy conservation; with the fixed partition (plane of the axes) no partition
+  // between chambers does work, leaving the volume's hidden-gas approximation (0.4 %).
+  const double A = 0.036;
+  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 300);
+  const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
+                     3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
+                     0.5 * kPi / 180, true, true);
+  const auto ld = c.loads(181);
+  double w = 0.0;
+  for (int i = 0; i + 1 < 181; ++i) {
+    const double a = ld.male(i, 5) - 6.0 / 7 * ld.female(i, 5);
+    const double b = ld.male(i + 1, 5) - 6.0 / 7 * ld.female(i + 1, 5);
+    w -= 0.5 * (a + b) * (ld.angle[i + 1] - ld.angle[i]);
+  }
+  CHECK(6 * w == doctest::Approx(c.indicated_work()).epsilon(0.01));
+}

@@ -44,11 +44,17 @@ class Compressor {
   Compressor(SealLine seal, double length, double wrap_angle, double suction_close,
              double discharge_open, double p_suction, double p_discharge,
              double polytropic_index, double angle_step = 0.5 * 3.14159265358979323846 / 180,
-             bool interpolate_unsealed = true);
+             bool interpolate_unsealed = true, bool split_line_of_centres = false);
   // interpolate_unsealed: a helical line of a point that never touches the other rotor is
   // split at the seal angle interpolated from its sealed neighbours (default, consistent with
   // the volume); false: the paper's rule, the whole line from end plane to end plane belongs
   // to the chamber that holds its mid-length point.
+  // split_line_of_centres: every helical line (touched or not) changes chamber where it crosses
+  // the plane through both axes instead of at its seal angle (male rotation -theta for the male,
+  // (theta - pi) N_f/N_m for the female).  The partition between chambers is then a fixed
+  // surface; for the symmetric circular family every contact lies on it (rolling pitch circles,
+  // lobe centred at the pitch point), and the gas-torque work matches the p-V work to 0.3-0.6 %
+  // (docs/loads.md).  For a sealing profile the default (seal angles) is the exact split.
 
   const SealLine& seal() const { return seal_; }
   double length() const { return L_; }
@@ -84,6 +90,7 @@ class Compressor {
   double L_, tau_, spc_, dpo_, ps_, pd_, n_;
   double step_;
   bool interp_ = true;
+  bool loc_ = false;
   ChamberSide male_, female_;
   // groove order (tip first) columns: cumulative integral of the column area over one period
   std::vector<std::vector<double>> cum_m_, cum_f_;

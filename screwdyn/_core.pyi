@@ -327,7 +327,7 @@ class CompressorModel:
     """
     Chambers, cycle and compression loads (engine).
     """
-    def __init__(self, seal: SealLine, length: typing.SupportsFloat | typing.SupportsIndex, wrap_angle: typing.SupportsFloat | typing.SupportsIndex, suction_close: typing.SupportsFloat | typing.SupportsIndex, discharge_open: typing.SupportsFloat | typing.SupportsIndex, p_suction: typing.SupportsFloat | typing.SupportsIndex, p_discharge: typing.SupportsFloat | typing.SupportsIndex, polytropic_index: typing.SupportsFloat | typing.SupportsIndex, angle_step: typing.SupportsFloat | typing.SupportsIndex, interpolate_unsealed: bool = True) -> None:
+    def __init__(self, seal: SealLine, length: typing.SupportsFloat | typing.SupportsIndex, wrap_angle: typing.SupportsFloat | typing.SupportsIndex, suction_close: typing.SupportsFloat | typing.SupportsIndex, discharge_open: typing.SupportsFloat | typing.SupportsIndex, p_suction: typing.SupportsFloat | typing.SupportsIndex, p_discharge: typing.SupportsFloat | typing.SupportsIndex, polytropic_index: typing.SupportsFloat | typing.SupportsIndex, angle_step: typing.SupportsFloat | typing.SupportsIndex, interpolate_unsealed: bool = True, split_line_of_centres: bool = False) -> None:
         ...
     def loads(self, n_angles: typing.SupportsInt | typing.SupportsIndex, derivative: str = 'central', z_intervals: typing.SupportsInt | typing.SupportsIndex = 0) -> tuple[numpy.typing.NDArray[numpy.float64], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 6]"]]:
         ...

@@ -732,26 +732,6 @@ def test_readers_in_child_process() -> None:
 # Each reproducer below returns a non-finite value or accepts a bad value silently today.
 # strict=True: when the code gains the check the test XPASSes and fails, so the gap list in
 # docs/input-checks.md and these strategies' bounds get updated.
-KNOWN_GAPS: list[tuple[str, Callable[[], Any]]] = [
-    ("Profile.from_polar subnormal theta spacing -> NaN dradius",
-     lambda: sd.Profile.from_polar([0.0, 1e-320, 2e-320], [1.0, 2.0, 1.0]).dradius()),
-    ("Profile.from_polar radius 1e308 -> inf area_polar",
-     lambda: sd.Profile.from_polar([0.0, 0.1, 0.2], [1e308] * 3).area_polar()),
-]
-
-
-@pytest.mark.parametrize("name,call", KNOWN_GAPS, ids=[g[0] for g in KNOWN_GAPS])
-@pytest.mark.xfail(strict=True, reason="known gap: non-finite result without an error "
-                                       "(reproducer in the test id; see docs/input-checks.md)")
-def test_known_gap_non_finite(name: str, call: Callable[[], Any]) -> None:
-    # Oracle: API.md "never a silent NaN" -- an error naming the argument or a finite result.
-    try:
-        out = call()
-    except (ValueError, TypeError):
-        return
-    assert np.all(np.isfinite(np.asarray(out, dtype=float))), name
-
-
 def test_bearing_matrices_are_c_contiguous() -> None:
     # Oracle: API.md "Results are numpy arrays (float64, C-contiguous)".
     rb, bb, _ = bearings()
@@ -794,6 +774,10 @@ def test_subnormal_round_trip(tmp_path: Path) -> None:
 
 
 FIXED_GAPS: list[tuple[str, Callable[[], Any]]] = [
+    ("Profile.from_polar subnormal theta spacing -> NaN dradius",
+     lambda: sd.Profile.from_polar([0.0, 1e-320, 2e-320], [1.0, 2.0, 1.0]).dradius()),
+    ("Profile.from_polar radius 1e308 -> inf area_polar",
+     lambda: sd.Profile.from_polar([0.0, 0.1, 0.2], [1e308] * 3).area_polar()),
     ("Compressor(polytropic_index=1e300).pressure_curve -> inf",
      lambda: compressor().replace(polytropic_index=1e300).pressure_curve()[1]),
     ("generate_rotors(inf, 6) raises OverflowError",

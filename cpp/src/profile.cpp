@@ -30,11 +30,22 @@ Profile::Profile(std::vector<double> theta, std::vector<double> radius, int lobe
     if (!(radius_[i] > 0.0))
       throw InvalidArgument("radius[" + std::to_string(i) + "] must be positive, got " +
                             detail::fmt(radius_[i]));
+    if (!(radius_[i] <= 100.0))  // no rotor is 200 m across; keeps areas and loads finite
+      throw InvalidArgument("radius[" + std::to_string(i) + "] must be at most 100 m, got " +
+                            detail::fmt(radius_[i]));
     if (i > 0 && !(theta_[i] > theta_[i - 1]))
       throw InvalidArgument("theta must be strictly increasing: theta[" + std::to_string(i) +
                             "] = " + detail::fmt(theta_[i]) + " after theta[" +
                             std::to_string(i - 1) + "] = " + detail::fmt(theta_[i - 1]));
   }
+  // Spacings far below the table's resolution make the divided differences of eq (14)
+  // overflow; 1e-12 of the lobe pitch is far below any real tabulation.
+  for (size_t i = 1; i < theta_.size(); ++i)
+    if (!(theta_[i] - theta_[i - 1] >= 1e-12 * pitch()))
+      throw InvalidArgument("theta[" + std::to_string(i - 1) + "] and theta[" +
+                            std::to_string(i) + "] are " +
+                            detail::fmt(theta_[i] - theta_[i - 1]) +
+                            " rad apart, less than 1e-12 of the lobe pitch");
   const double span = theta_.back() - theta_.front();
   if (!(span < pitch()))
     throw InvalidArgument("the lobe table must span less than 2*pi/lobes = " +

@@ -150,6 +150,10 @@ def save_profile(
 ) -> None:
     """Write a profile (and optionally its seal angles, rad) in the plain-text format."""
     seal = [] if seal_angle is None else [float(v) for v in np.asarray(seal_angle).ravel()]
+    bad = [i for i, v in enumerate(seal) if np.isinf(v)]
+    if bad:
+        raise ValueError(f"seal_angle[{bad[0]}] = {seal[bad[0]]} is infinite: use a finite "
+                         "angle, or nan where the point is never on the seal")
     _core.write_profile_file(os.fspath(path), profile, seal)
 
 

@@ -719,9 +719,13 @@ print(json.dumps(n))
 def test_readers_in_child_process() -> None:
     # Oracle: process exit status -- random bytes through the C++ parser in a child process;
     # a negative return code (killed by a signal: segfault, abort) or any other failure fails.
-    env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    proc = subprocess.run([sys.executable, "-c", CHILD, "300"], capture_output=True, text=True,
-                          timeout=120, env=env, cwd=str(ROOT))
+    # the child imports the same screwdyn as this process (installed or a developer build),
+    # never the bare source tree: -P keeps the working directory off sys.path
+    pkg_parent = str(Path(sd.__file__).resolve().parents[1])
+    env = dict(os.environ, PYTHONPATH=pkg_parent + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    flags = ["-P"] if sys.version_info >= (3, 11) else []
+    proc = subprocess.run([sys.executable, *flags, "-c", CHILD, "300"], capture_output=True,
+                          text=True, timeout=120, env=env, cwd=str(ROOT))
     assert proc.returncode == 0, f"child exit {proc.returncode}\n{proc.stderr[-2000:]}"
     n = json.loads(proc.stdout.strip().splitlines()[-1])
     COUNTS["examples:child_parse_profile"] += n["examples"]

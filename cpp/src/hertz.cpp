@@ -96,7 +96,8 @@ ContactParameters contact_parameters(double fr) {
 namespace {
 
 BallContactCurvature make_curvature(double D, double f, double gamma_term) {
-  // sum rho = (1/D)(4 - 1/f + g), F(rho) = (1/f + g)/(4 - 1/f + g) with g = +-2 gamma/(1 -+ gamma)
+  // sum rho = (1/D)(4 - 1/f + g), F(rho) = (1/f + g)/(4 - 1/f + g) with g = 2 gamma/(1 - gamma)
+  // for the inner and g = -2 gamma/(1 + gamma) for the outer raceway
   BallContactCurvature c{};
   const double s = 4.0 - 1.0 / f + gamma_term;
   c.sum = s / D;
@@ -128,14 +129,8 @@ BallContactCurvature ball_inner_curvature(double D, double ri, double dm, double
 BallContactCurvature ball_outer_curvature(double D, double ro, double dm, double alpha) {
   check_ball(D, ro, dm, alpha, "outer_groove_radius");
   const double gamma = D * std::cos(alpha) / dm;
-  // The outer race is concave in both planes: F(rho) = (1/f - g)/(4 - 1/f - g).
-  BallContactCurvature c{};
-  const double f = ro / D;
-  const double g = 2.0 * gamma / (1.0 + gamma);
-  const double s = 4.0 - 1.0 / f - g;
-  c.sum = s / D;
-  c.difference = (1.0 / f - g) / s;
-  return c;
+  // Harris: inner Sum rho = (1/D)(4 - 1/f + 2g/(1-g)), outer (1/D)(4 - 1/f - 2g/(1+g)).
+  return make_curvature(D, ro / D, -2.0 * gamma / (1.0 + gamma));
 }
 
 double ball_contact_constant(const BallContactCurvature& c) {

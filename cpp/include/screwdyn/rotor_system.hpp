@@ -122,7 +122,6 @@ class RotorSystem {
 
  private:
   friend class CvodeRun;
-  struct Work;
   void check_divergence(double t, const Vec5& q, const Vec5& v, const SimulationOptions& o) const;
   SimulationResult simulate_average_acceleration(const Load& load, const SimulationOptions& o,
                                                  const PollFn& poll) const;

@@ -16,3 +16,15 @@ def integer(value: Any, name: str, minimum: int | None = None) -> int:
     if minimum is not None and v < minimum:
         raise ValueError(f"{name} must be at least {minimum}, got {v}")
     return v
+
+
+def real_array(value: Any, name: str) -> np.ndarray:
+    """``value`` as a float64 array; complex, text and object input is a TypeError and a
+    ragged nesting a ValueError, both naming the argument."""
+    try:
+        raw = np.asarray(value)
+    except ValueError as exc:  # ragged nesting
+        raise ValueError(f"{name} must be a rectangular array of numbers: {exc}") from exc
+    if raw.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must be real numbers, got an array of dtype {raw.dtype}")
+    return raw.astype(float)

@@ -6,22 +6,14 @@ from typing import Any
 
 import numpy as np
 
+from ._checks import real_array
+
 __all__ = ["dominant_frequencies", "find_peaks", "spectrum"]
 
 
-def _real(value: Any, name: str) -> np.ndarray:
-    try:
-        raw = np.asarray(value)
-    except ValueError as exc:  # ragged nesting
-        raise ValueError(f"{name} must be a rectangular array of numbers: {exc}") from exc
-    if raw.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must be real numbers, got an array of dtype {raw.dtype}")
-    return raw.astype(float)
-
-
 def _uniform(t: Any, x: Any) -> tuple[np.ndarray, np.ndarray, float]:
-    t = _real(t, "t")
-    x = _real(x, "x")
+    t = real_array(t, "t")
+    x = real_array(x, "x")
     if t.ndim != 1 or t.size < 4:
         raise ValueError(f"t must be a 1-D array of at least 4 samples, got shape {t.shape}")
     if x.shape != t.shape:
@@ -78,8 +70,8 @@ def find_peaks(freq: Any, amp: Any, n: int = 3, fmin: float = 0.0, fmax: float |
     one are skipped."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
-    f = _real(freq, "freq")
-    a = _real(amp, "amp")
+    f = real_array(freq, "freq")
+    a = real_array(amp, "amp")
     if f.shape != a.shape or f.ndim != 1:
         raise ValueError("freq and amp must be 1-D arrays of the same shape")
     hi = np.inf if fmax is None else fmax

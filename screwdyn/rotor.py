@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
+from ._checks import real_array
 from .errors import SolverError
 
 __all__ = [
@@ -37,20 +38,9 @@ SumLoad = _core.SumLoad
 METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
 
 
-def _real_array(value: Any, name: str) -> np.ndarray:
-    """``value`` as a float64 array; complex, text and object input is a TypeError."""
-    try:
-        raw = np.asarray(value)
-    except ValueError as exc:  # ragged nesting
-        raise ValueError(f"{name} must be a rectangular array of numbers: {exc}") from exc
-    if raw.dtype.kind not in "biuf":
-        raise TypeError(f"{name} must be real numbers, got an array of dtype {raw.dtype}")
-    return raw.astype(float)
-
-
 def _vec5(value: Any, name: str) -> np.ndarray:
     try:
-        arr = _real_array(value, name)
+        arr = real_array(value, name)
     except ValueError as exc:
         raise TypeError(f"{name} must be a sequence of 5 numbers, got {value!r}") from exc
     if arr.shape != (5,):
@@ -115,8 +105,8 @@ def PeriodicLoad(angle: Sequence[float], table: Any, speed: float,  # noqa: N802
     phase : float
         Male angle at t = 0 (rad).
     """
-    a = np.ascontiguousarray(_real_array(angle, "angle"))
-    tab = _real_array(table, "table")
+    a = np.ascontiguousarray(real_array(angle, "angle"))
+    tab = real_array(table, "table")
     if a.ndim != 1:
         raise ValueError(f"angle must be one-dimensional, got shape {a.shape}")
     if tab.ndim != 2 or tab.shape[1] not in (5, 6):

@@ -57,7 +57,7 @@ def test_point_contact_of_equal_curvatures_is_circular() -> None:
 
 def test_elliptic_integrals_against_scipy() -> None:
     # Oracle: a second implementation (scipy.special, Cephes) of K(m) and E(m).
-    special = pytest.importorskip("scipy.special")
+    import scipy.special as special  # a test dependency (pyproject extra "test")
     for m in [0.0, 1e-8, 0.1, 0.5, 0.9, 0.999, 0.999999]:
         assert_allclose(hertz.elliptic_k(m), special.ellipk(m), rtol=1e-13)
         assert_allclose(hertz.elliptic_e(m), special.ellipe(m), rtol=1e-13)

@@ -16,10 +16,10 @@ listing and numpy/int()/float() conversion errors (``UNNAMED_OK``), and two engi
 (``UNNAMED_ENGINE``).  ComplexWarning / RuntimeWarning raised by the Python wrappers (errors only
 because pytest runs with ``filterwarnings = error``) are counted as known gaps too.
 
-Inputs for which the API is known to return a non-finite value without an error are kept out
-of the random strategies (magnitude bounds, marked ``# known gap``) and pinned instead by the
-strict-xfail reproducers at the end of this file, so the suite stays green and the gaps cannot
-be closed (or reopened) silently.
+Inputs that once returned a non-finite value without an error (the gaps found by this file)
+are pinned by ``test_former_gaps_now_raise`` and ``test_complex_input_is_a_type_error`` at the
+end of this file; the random strategies still keep some magnitudes bounded (marked
+``# known gap``, now closed) so that each property stays about one behaviour.
 
 The number of examples tried per test is written to ``$TMPDIR/screwdyn-hypothesis-counts.json``.
 """
@@ -67,8 +67,9 @@ UNNAMED_OK = ("incompatible function arguments", "incompatible constructor argum
               "int() argument must be", "setting an array element with a sequence",
               "could not broadcast", "cannot convert float NaN to integer",
               "only 0-dimensional arrays", "only length-1 arrays")
-# Engine messages that do not name the user's argument (known gaps, pinned by xfail below).
-UNNAMED_ENGINE = ("curvature difference F(rho)", "non-finite compression load")
+# Engine messages that do not name the user's argument (the remaining one is a last-resort
+# check inside the load integration; see docs/input-checks.md).
+UNNAMED_ENGINE = ("non-finite compression load",)
 
 
 # ---------------------------------------------------------------------------- infrastructure
@@ -489,8 +490,8 @@ def test_periodic_load(n: int, data: st.DataObject, speed: Any, period: Any, pha
 @counted
 def test_spectrum(n: int, dt: float, data: st.DataObject, window: str, pad: Any) -> None:
     # Oracle: API.md -- (freq, amplitude) of equal 1-D shape, finite, freq starting at 0; or an
-    # error naming t / x / window / pad.  Complex x is a known gap (ComplexWarning) and |x|
-    # near 1e308 overflows (known gap): both kept out here, pinned by xfail tests below.
+    # error naming t / x / window / pad.  Complex x is covered by
+    # test_complex_input_is_a_type_error; |x| near 1e308 would overflow the FFT, kept out here.
     t = np.arange(n) * dt if math.isfinite(dt) else np.full(n, dt)
     x = data.draw(st.one_of(
         hnp.arrays(np.float64, n, elements=any_float(-1e100, 1e100)),

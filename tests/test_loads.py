@@ -261,12 +261,15 @@ def test_bad_load_arguments(comp) -> None:
 
 
 def test_to_periodic_load(comp) -> None:
-    # Oracle: the agreed contract -- the (n, 5) table over male angle passed to PeriodicLoad.
-    if not hasattr(screwdyn, "PeriodicLoad"):
-        pytest.skip("PeriodicLoad comes with the dynamics branch")
+    # Oracle: the agreed contract -- the (n, 5) table over male angle passed to PeriodicLoad,
+    # which reproduces every row at its angle (angle = speed * t).
     ld = comp.compression_loads(n_angles=31)
-    load = ld.to_periodic_load("male", speed=2 * np.pi * 60)
-    assert load is not None
+    speed = 2 * np.pi * 60
+    for rotor, table in (("male", ld.male), ("female", ld.female)):
+        load = ld.to_periodic_load(rotor, speed=speed)
+        for i in (0, 7, 30):
+            np.testing.assert_allclose(load.at(ld.angle[i] / speed), table[i, :5], rtol=1e-9,
+                                       atol=1e-9 * np.abs(table).max())
 
 
 def _shaft_work(c: screwdyn.Compressor, n_angles: int = 361) -> float:

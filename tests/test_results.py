@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import csv
-from dataclasses import dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import h5py
@@ -13,26 +13,24 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import screwdyn
 from screwdyn import results
 
 
-@dataclass
-class FakeRun:
-    """Stand-in with exactly the attributes of screwdyn.Run that results.py uses."""
-
-    time: np.ndarray
-    displacement: np.ndarray
-    velocity: np.ndarray
-    bearing_loads: np.ndarray
-    support_positions: np.ndarray
-    support_names: list[str]
-    method: str = "average-acceleration"
-    stats: dict[str, Any] = field(default_factory=dict)
+def make_run(time: np.ndarray, displacement: np.ndarray, velocity: np.ndarray,
+             bearing_loads: np.ndarray, support_positions: np.ndarray,
+             support_names: list[str], method: str = "average-acceleration",
+             stats: dict[str, Any] | None = None) -> screwdyn.Run:
+    """A real screwdyn.Run holding synthetic arrays (no integration needed)."""
+    return screwdyn.Run(time=time, displacement=displacement, velocity=velocity,
+                        bearing_loads=bearing_loads, stats=dict(stats or {}),
+                        support_positions=support_positions,
+                        support_names=tuple(support_names), method=method)
 
 
-def fake_run(n: int = 57, seed: int = 1) -> FakeRun:
+def fake_run(n: int = 57, seed: int = 1) -> screwdyn.Run:
     rng = np.random.default_rng(seed)
-    return FakeRun(time=np.linspace(0.0, 1e-3, n), displacement=rng.normal(size=(n, 5)) * 1e-6,
+    return make_run(time=np.linspace(0.0, 1e-3, n), displacement=rng.normal(size=(n, 5)) * 1e-6,
                    velocity=rng.normal(size=(n, 5)), bearing_loads=rng.normal(size=(n, 3, 5)) * 1e3,
                    support_positions=np.array([79.5e-3, -72e-3, -87e-3]),
                    support_names=["suction", "discharge", "thrust"],
@@ -49,7 +47,7 @@ def test_round_trip_is_exact(tmp_path: Path) -> None:
         a, b = getattr(run, name), getattr(back, name)
         assert b.dtype == np.float64 and b.flags.c_contiguous
         np.testing.assert_array_equal(a, b)
-    assert back.support_names == run.support_names
+    assert list(back.support_names) == list(run.support_names)
     assert back.method == run.method
     assert back.stats == run.stats
     assert back.case == case
@@ -122,7 +120,8 @@ def test_incomplete_and_garbage_files_are_rejected(tmp_path: Path) -> None:
 
 def test_bad_runs_are_rejected(tmp_path: Path) -> None:
     # Oracle: a wrong shape is named with the attribute and its shape.
-    run = fake_run()
+    # save_run takes any object with Run's attributes; a real Run cannot be malformed
+    run = SimpleNamespace(**vars(fake_run()))
     run.velocity = run.velocity[:, :4]
     with pytest.raises(ValueError, match=r"run\.velocity"):
         results.save_run(run, tmp_path / "x.h5")

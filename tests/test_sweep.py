@@ -8,15 +8,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_results import FakeRun
+from test_results import make_run
 
+import screwdyn
 from screwdyn import sweep
 from screwdyn.casefile import CaseConfig, CaseError, parse_case
 
 STIFFNESS = 4.0e8  # N/m of the synthetic oscillator
 
 
-def oscillator_runner(cfg: CaseConfig) -> FakeRun:
+def oscillator_runner(cfg: CaseConfig) -> screwdyn.Run:
     """Synthetic engine: x(t) = sin(2 pi f t), f = sqrt(k/m)/(2 pi); fails for mass > 5 kg.
 
     Each call appends the mass to the file named by ``case.description`` (to count calls
@@ -34,7 +35,7 @@ def oscillator_runner(cfg: CaseConfig) -> FakeRun:
     disp[:, 4] = np.sin(2 * np.pi * 2 * f * t) + 0.5 * np.sin(2 * np.pi * 3 * f * t)
     loads = np.zeros((t.size, 1, 5))
     loads[:, 0, 0] = cfg.bearings["only"].position * 1e4
-    return FakeRun(time=t, displacement=disp, velocity=disp * 0, bearing_loads=loads,
+    return make_run(time=t, displacement=disp, velocity=disp * 0, bearing_loads=loads,
                    support_positions=np.array([cfg.bearings["only"].position]),
                    support_names=["only"], method="synthetic")
 
@@ -117,7 +118,7 @@ def test_local_sweep_grid_failure_and_resume(tmp_path: Path) -> None:
 def test_dask_local_cluster_same_code_path(tmp_path: Path) -> None:
     # Oracle: a real distributed.LocalCluster gives the same metrics as the analytic value,
     # through the same run_sweep code (executor = distributed.Client).
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a test dependency: a missing install must fail, not skip
     cfg = base_case(tmp_path)
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster, \
@@ -135,7 +136,8 @@ def test_cli_sweep_on_scheduler_address(tmp_path: Path) -> None:
     # Oracle: `screwdyn sweep --scheduler ADDRESS` runs the real engine on a real
     # LocalCluster and gives the same metrics as the local process pool, bit for bit
     # (same deterministic engine, same inputs).
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a test dependency: a missing install must fail, not skip
+
     from screwdyn.cli import main
 
     case = Path(__file__).resolve().parents[1] / "examples" / "quick.toml"
@@ -154,7 +156,7 @@ def test_cli_sweep_on_scheduler_address(tmp_path: Path) -> None:
     assert [c.key for c in a.cases] == [c.key for c in b.cases]
 
 
-def dying_runner(cfg: CaseConfig) -> FakeRun:
+def dying_runner(cfg: CaseConfig) -> screwdyn.Run:
     """Kills its worker process the first time it sees mass 7 (a lost worker)."""
     marker = Path(cfg.case.description).with_name("died")
     if cfg.rotor.mass == 7.0 and not marker.exists():
@@ -183,7 +185,8 @@ def test_lost_worker_is_recorded_and_sweep_resumes(tmp_path: Path) -> None:
 def test_dask_worker_processes(tmp_path: Path) -> None:
     # Oracle: with worker *processes* (cases and results pickled across processes) the real
     # engine gives the same metrics as running the case in this process.
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a test dependency: a missing install must fail, not skip
+
     from screwdyn.casefile import load_case, run_case
 
     case = load_case(Path(__file__).resolve().parents[1] / "examples" / "quick.toml")

@@ -1,6 +1,7 @@
 #include "screwdyn/compression.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -369,12 +370,15 @@ double Compressor::indicated_work() const {
   return w * seal_.geometry().male_lobes;
 }
 
-LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
+LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
+                            double node_step) const {
   if (n_angles < 2 || n_angles > 100000)
     throw InvalidArgument("n_angles must be between 2 and 100000, got " + std::to_string(n_angles));
   if (m < 0 || m > 10000)
     throw InvalidArgument("z_intervals must be 0 (exact) or a positive number of intervals up to "
                           "10000, got " + std::to_string(m));
+  if (!(node_step > 0.0 && node_step <= 0.1))
+    throw InvalidArgument("node_step must be in (0, 0.1] rad, got " + detail::fmt(node_step));
   const auto& g = seal_.geometry();
   const double period = 2 * kPi / g.male_lobes;
   LoadTable out;
@@ -429,6 +433,19 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
     return tm - smin - k * s.period + s.offset;
   };
   constexpr int kSub = 4;  // coarse intervals of a line's stretch beyond the chord
+  // Fast path (every column of the other rotor is split at a seal angle, i.e. the label does
+  // not depend on the male angle except through the slice phase): along a line, the point of
+  // rotor `side` in the slice of phase rho = tm + z tau/L sits at the fixed polar angle
+  // theta + rate rho, so the other rotor's label minus tm is a function G(rho) of the line
+  // alone.  Its pieces beyond the chord are found once per line (nodes every node_step rad of
+  // rho, each change located by bisection to round-off) and reused at every male angle.
+  // Copies of a point pass the same places one male pitch apart (theta + j pitch + rate rho
+  // = theta + rate (rho + j D), D = pitch/rate = +-2pi/N_m), so copy 0 is searched over the
+  // union of the copies' ranges and the others take its pieces shifted by j D (their labels
+  // differ by a constant, found and checked at every piece).
+  struct ChordPiece {
+    double r1, r2, G, s1, c1, s2, c2;
+  };
   for (int side = 0; side < 2; ++side) {
     const ChamberSide& s = side == 0 ? male_ : female_;
     const Profile& p = side == 0 ? seal_.male() : seal_.female();
@@ -456,6 +473,119 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
     // distance from the own centre to the cusp chord, and the direction of the other centre
     const double dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
     LoadMatrix& res = side == 0 ? out.male : out.female;
+    // Fast path: pieces of G(rho) beyond the chord per line (see node_step above).
+    const bool fast = interp_;
+    std::vector<std::vector<ChordPiece>> lp(fast ? tot : 0);
+    if (fast) {
+      const double D = (side == 0 ? 1.0 : -1.0) * period;  // copy shift in rho
+      const double dlo = -tau_ - 1e-9, dhi = period + 1e-9;
+      // The other rotor's column label (column_psi with tm = 0) with an O(1) bucketed locate.
+      const Profile& op = side == 0 ? seal_.female() : seal_.male();
+      const ChamberSide& os = side == 0 ? female_ : male_;
+      const int on = op.size(), oN = op.lobes();
+      const double oth0 = op.theta()[0], opitch = op.pitch(), iopitch = 1.0 / opitch;
+      const int nbk = 4 * on;
+      std::vector<int> bidx(nbk + 1);
+      for (int b = 0, i = 0; b <= nbk; ++b) {
+        const double x = opitch * b / nbk;
+        while (i + 1 < on && op.theta()[i + 1] - oth0 <= x) ++i;
+        bidx[b] = i;
+      }
+      auto label_sc = [&](double sq, double cq, double R, double rho) {
+        const double th = side == 0 ? std::atan2(R * sq, R * cq - A) + ratio * rho
+                                    : std::atan2(R * sq, A + R * cq) - rho;
+        double a = th - oth0;
+        double cyc = std::floor(a * iopitch);
+        a -= cyc * opitch;
+        if (a < 0) a += opitch, cyc -= 1;
+        if (a >= opitch) a -= opitch, cyc += 1;
+        int i = bidx[std::min(nbk, static_cast<int>(a * nbk * iopitch))];
+        while (i + 1 < on && op.theta()[i + 1] - oth0 <= a) ++i;
+        const double tnext = (i + 1 < on ? op.theta()[i + 1] : oth0 + opitch) - oth0;
+        if (tnext - a < a - (op.theta()[i] - oth0)) {
+          if (++i == on) i = 0, cyc += 1;
+        }
+        int c = static_cast<int>(std::fmod(cyc, static_cast<double>(oN)));
+        if (c < 0) c += oN;
+        const double sgo = os.sigma[i] + c * os.shift, smo = os.sigma_min[i] + c * os.shift;
+        const double k = std::floor((rho - sgo) / os.period);
+        return -smo - k * os.period + os.offset;
+      };
+      auto label = [&](double th_line, double R, double rho) {
+        const double gq = th_line + rate * rho;
+        return label_sc(std::sin(gq), std::cos(gq), R, rho);
+      };
+      auto same = [](double x, double y) { return std::abs(x - y) < 1e-9; };
+      // pieces of the line at table angle th_line (copy included) over rho in [lo, hi]
+      auto search = [&](double th_line, double R, double half, double lo, double hi,
+                        std::vector<ChordPiece>& outp) {
+        const double fa = th_line + rate * lo - cdir, fb = th_line + rate * hi - cdir;
+        const double flo = std::min(fa, fb), fhi = std::max(fa, fb);
+        for (double nw = std::ceil((flo - half) / (2 * kPi)); nw * 2 * kPi - half < fhi; nw += 1) {
+          const double f1 = std::max(flo, nw * 2 * kPi - half);
+          const double f2 = std::min(fhi, nw * 2 * kPi + half);
+          if (!(f2 > f1)) continue;
+          double ra = (f1 - th_line + cdir) / rate, rb = (f2 - th_line + cdir) / rate;
+          if (ra > rb) std::swap(ra, rb);
+          ra = std::max(ra, lo), rb = std::min(rb, hi);
+          if (!(rb > ra)) continue;
+          const int nn = std::max(1, static_cast<int>(std::ceil((rb - ra) / node_step)));
+          double left = ra, gl = label(th_line, R, ra);
+          auto push = [&](double x1, double x2, double g) {
+            if (!(x2 > x1)) return;
+            if (!outp.empty() && outp.back().r2 == x1 && same(outp.back().G, g)) {
+              outp.back().r2 = x2;
+            } else {
+              outp.push_back(ChordPiece{x1, x2, g, 0, 0, 0, 0});
+            }
+          };
+          double xl = ra;
+          // node angles by rotation (|error| ~ nn * 1e-16 rad: it only places the nodes)
+          const double dg = rate * (rb - ra) / nn, sdg = std::sin(dg), cdg = std::cos(dg);
+          double sn = std::sin(th_line + rate * ra), cn = std::cos(th_line + rate * ra);
+          for (int kk = 1; kk <= nn; ++kk) {
+            const double xr = kk == nn ? rb : ra + (rb - ra) * kk / nn;
+            const double sn1 = sn * cdg + cn * sdg;
+            cn = cn * cdg - sn * sdg, sn = sn1;
+            const double gr = kk == nn ? label(th_line, R, xr) : label_sc(sn, cn, R, xr);
+            while (!same(gr, gl)) {
+              double u = xl, v = xr;  // label(u) == gl, label(v) != gl
+              for (int it = 0; it < 60 && v - u > 1e-12 * (1.0 + std::abs(u)); ++it) {
+                const double mid = 0.5 * (u + v);
+                if (same(label(th_line, R, mid), gl)) u = mid; else v = mid;
+              }
+              const double xc = 0.5 * (u + v);
+              push(left, xc, gl);
+              left = xc, xl = v, gl = label(th_line, R, v);
+            }
+            xl = xr;
+          }
+          push(left, rb, gl);
+        }
+      };
+      std::vector<ChordPiece> base;
+      for (int i = 0; i < n; ++i) {
+        const double R = p.radius()[i];
+        if (!(R > dc)) continue;
+        const double half = std::acos(dc / R), th = p.theta()[i];
+        base.clear();
+        search(th, R, half, dlo + std::min(0.0, (N - 1) * D), dhi + std::max(0.0, (N - 1) * D),
+               base);
+        for (int j = 0; j < N; ++j) {
+          auto& dst = lp[static_cast<size_t>(j) * n + i];
+          const double thj = th + j * p.pitch();
+          for (const ChordPiece& b : base) {
+            const double r1 = std::max(dlo, b.r1 - j * D), r2 = std::min(dhi, b.r2 - j * D);
+            if (!(r2 > r1)) continue;
+            // the label of this copy, evaluated inside the piece (the positions are exact
+            // images; the value is this copy's own)
+            const double g = label(thj, R, 0.5 * (r1 + r2));
+            dst.push_back(ChordPiece{r1, r2, g, std::sin(thj + rate * r1), std::cos(thj + rate * r1),
+                                     std::sin(thj + rate * r2), std::cos(thj + rate * r2)});
+          }
+        }
+      }
+    }
     std::vector<double> tmv(n_angles), stv(n_angles), ctv(n_angles), acc(6 * n_angles, 0.0);
     for (int ia = 0; ia < n_angles; ++ia) {
       tmv[ia] = period * ia / (n_angles - 1);
@@ -463,6 +593,272 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
       stv[ia] = std::sin(rate * tmv[ia]), ctv[ia] = std::cos(rate * tmv[ia]);
     }
     const double ik2 = ik * ik;
+    // Grouped evaluation of the exact helix integrals (m = 0).  Per line and angle the loads
+    // are pn X + po Y, with X and Y linear in (cos rate tm, sin rate tm, 1, z*) and per-line
+    // coefficients; pn and po depend only on the groove (its birth angle smn) and the chamber
+    // index k, and (k, crossing) is decided by thresholds on the line's seal angle.  So per
+    // groove the lines sorted by seal angle give, for every angle, a few contiguous ranges
+    // of equal (k, crossing), summed by prefix sums.  Identical to the per-line loop below
+    // to round-off (cpp/tests/test_loads.cpp checks both).
+    const bool grouped = m == 0 && !direct;
+    if (grouped) {
+      constexpr int kW = 78;  // 6 outputs x (cross pn: a b c d dsig, cross po: 5, plain pn: a b c)
+      struct Group {
+        std::vector<double> sig;  // sorted effective seal angle
+        std::vector<double> pre;  // prefix sums, (count + 1) x kW
+        bool sealed = true;
+        double smin = 0.0;
+      };
+      std::vector<Group> groups;
+      std::vector<std::pair<double, size_t>> order;
+      for (int pass = 0; pass < 2 * (N + 1); ++pass) {
+        const int key = pass / 2 - 1;  // j - c in [-1, N - 1]
+        const bool want_sealed = pass % 2 == 0;
+        order.clear();
+        for (size_t q = 0; q < tot; ++q) {
+          const int i = static_cast<int>(q % n), j = static_cast<int>(q / n);
+          const int c = i < s.tip ? 1 : 0;
+          if (j - c != key || (s.sealed[i] != 0) != want_sealed) continue;
+          order.emplace_back(sg[q] + (want_sealed ? 0.0 : 0.5 * tau_), q);
+        }
+        if (order.empty()) continue;
+        std::sort(order.begin(), order.end());
+        Group gr;
+        gr.sealed = want_sealed;
+        gr.smin = smn[order[0].second];
+        gr.sig.resize(order.size());
+        gr.pre.assign((order.size() + 1) * kW, 0.0);
+        for (size_t r = 0; r < order.size(); ++r) {
+          const size_t q = order[r].second, i = q % n;
+          const double sgq = order[r].first;
+          gr.sig[r] = sgq;
+          const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+          const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                       b5 = w * R * Rp;
+          const double S0 = s0[q], C0 = c0[q];
+          const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+          // term vectors over (cos, sin, 1, z*)
+          using T4 = std::array<double, 4>;
+          const T4 e0s{-C0 * ik, S0 * ik, 0, 0}, e0c{S0 * ik, C0 * ik, 0, 0},
+              e0zs{S0 * ik2, C0 * ik2, 0, 0}, e0zc{C0 * ik2, -S0 * ik2, 0, 0};
+          const T4 els{-CL * ik, SL * ik, 0, 0}, elc{SL * ik, CL * ik, 0, 0},
+              elzs{L_ * CL * ik + SL * ik2, -L_ * SL * ik + CL * ik2, 0, 0},
+              elzc{-L_ * SL * ik + CL * ik2, -L_ * CL * ik - SL * ik2, 0, 0};
+          const T4 ezs{0, 0, -cx[i] * ik, 0}, ezc{0, 0, sx[i] * ik, 0},
+              ezzs{0, 0, sx[i] * ik2, -cx[i] * ik}, ezzc{0, 0, cx[i] * ik2, sx[i] * ik},
+              ez0{0, 0, 0, 1};
+          auto sub = [](const T4& x, const T4& y) {
+            return T4{x[0] - y[0], x[1] - y[1], x[2] - y[2], x[3] - y[3]};
+          };
+          // outputs from the five integrals (S1, C1, Zs, Zc, Z0)
+          auto outputs = [&](const T4& S1, const T4& C1, const T4& Zs, const T4& Zc,
+                             const T4& Z0, double* dst, int width) {
+            for (int t = 0; t < 4; ++t) {
+              const double o[6] = {-(b1 * S1[t] + b2 * C1[t]), -(b2 * S1[t] - b1 * C1[t]),
+                                   -b3 * Z0[t], -(b4 * S1[t] - b2 * Zs[t] + b1 * Zc[t]),
+                                   -(b1 * Zs[t] + b2 * Zc[t] - b4 * C1[t]), b5 * Z0[t]};
+              for (int c = 0; c < 6; ++c) {
+                if (t < 3) dst[c * width + t] = o[c];
+                else if (width == 5) dst[c * width + 3] = o[c], dst[c * width + 4] = o[c] * sgq;
+              }
+            }
+          };
+          double row[kW];
+          const T4 zL{0, 0, L_, 0};
+          outputs(sub(e0s, ezs), sub(e0c, ezc), sub(e0zs, ezzs), sub(e0zc, ezzc),
+                  T4{0, 0, 0, -1}, row, 5);
+          outputs(sub(ezs, els), sub(ezc, elc), sub(ezzs, elzs), sub(ezzc, elzc),
+                  T4{0, 0, L_, 1}, row + 30, 5);
+          outputs(sub(e0s, els), sub(e0c, elc), sub(e0zs, elzs), sub(e0zc, elzc), zL, row + 60,
+                  3);
+          (void)ez0;
+          const double* prev = &gr.pre[r * kW];
+          double* cur = &gr.pre[(r + 1) * kW];
+          for (int c = 0; c < kW; ++c) cur[c] = prev[c] + row[c];
+        }
+        groups.push_back(std::move(gr));
+      }
+      for (int ia = 0; ia < n_angles; ++ia) {
+        const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
+        double* a = &acc[6 * ia];
+        for (const Group& gr : groups) {
+          const auto& sv = gr.sig;
+          const double smax = sv.back(), smin_s = sv.front();
+          auto range_sum = [&](size_t lo, size_t hi, double pres, int off, int width, double kP) {
+            if (!(hi > lo) || pres == 0.0) return;
+            const double* A = &gr.pre[hi * kW + off];
+            const double* B = &gr.pre[lo * kW + off];
+            for (int c = 0; c < 6; ++c) {
+              const double* x = A + c * width;
+              const double* y = B + c * width;
+              double v = (x[0] - y[0]) * ct + (x[1] - y[1]) * st + (x[2] - y[2]);
+              if (width == 5) v += Lt * ((x[4] - y[4]) + (kP - tm) * (x[3] - y[3]));
+              a[c] += pres * v;
+            }
+          };
+          auto ub = [&](double x) {
+            return static_cast<size_t>(std::upper_bound(sv.begin(), sv.end(), x) - sv.begin());
+          };
+          auto lb = [&](double x) {
+            return static_cast<size_t>(std::lower_bound(sv.begin(), sv.end(), x) - sv.begin());
+          };
+          // k such that tm - (k + 1) P < sig <= tm - k P for some line of the group
+          const double k_lo = std::floor((tm - smax) * iP) - 1, k_hi = std::floor((tm - smin_s) * iP) + 1;
+          for (double k = k_lo; k <= k_hi; k += 1) {
+            const double kP = k * P;
+            const double pn = pressure(tm - gr.smin - kP + s.offset);
+            // the same expression for the top of k + 1 and the bottom of k: a partition
+            const size_t i_top = ub(tm - k * P), i_bot = ub(tm - (k + 1) * P);
+            if (gr.sealed) {
+              const double po = pressure(tm - gr.smin - (k - 1) * P + s.offset);
+              const size_t i_cr = lb(tm - kP - tau_);
+              range_sum(std::max(i_cr, i_bot), i_top, pn, 0, 5, kP);
+              range_sum(std::max(i_cr, i_bot), i_top, po, 30, 5, kP);
+              range_sum(i_bot, std::max(i_bot, std::min(i_cr, i_top)), pn, 60, 3, kP);
+            } else {
+              range_sum(i_bot, i_top, pn, 60, 3, kP);
+            }
+          }
+        }
+      }
+    }
+    // Beyond the chord, grouped (fast path with m = 0): every piece of every line is further
+    // split where the line's own label changes (rho = sig + k P: the own label, too, is a
+    // function of rho alone), so a piece carries (p(tm + G) - p(tm + H)) times integrals whose
+    // dependence on tm is linear in (cos rate tm, sin rate tm, 1, tm).  Over the male angles a
+    // piece is first clipped by the suction plane (rho = tm), then whole, then clipped by the
+    // discharge plane (rho = tm - tau): three index ranges of angles with fixed coefficients.
+    // They are added per label into difference arrays over the angle index and summed.
+    if (grouped && fast) {
+      using T4 = std::array<double, 4>;  // over (cos rate tm, sin rate tm, 1, tm)
+      struct Sub {
+        double r1, r2, G, H, s1, c1, s2, c2;
+        size_t q;
+      };
+      std::vector<Sub> subs;
+      std::vector<double> labels;
+      for (size_t q = 0; q < tot; ++q) {
+        const double sig = sg[q], sminq = smn[q];
+        const int i = static_cast<int>(q % n);
+        const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
+        for (const ChordPiece& c : lp[q]) {
+          // own chamber boundaries rho = sig + k P inside the piece
+          double k = std::floor((c.r1 - sig) * iP);
+          if (sig + k * P > c.r1) k -= 1;
+          double u = c.r1, su = c.s1, cu = c.c1;
+          while (true) {
+            const double b = sig + (k + 1) * P;
+            const double H = -sminq - k * P + s.offset;
+            if (b < c.r2) {
+              const double sb = std::sin(thq + rate * b), cb = std::cos(thq + rate * b);
+              if (b > u) subs.push_back(Sub{u, b, c.G, H, su, cu, sb, cb, q});
+              u = b, su = sb, cu = cb, k += 1;
+            } else {
+              subs.push_back(Sub{u, c.r2, c.G, H, su, cu, c.s2, c.c2, q});
+              break;
+            }
+          }
+        }
+      }
+      for (const Sub& x : subs) labels.push_back(x.G), labels.push_back(x.H);
+      std::sort(labels.begin(), labels.end());
+      labels.erase(std::unique(labels.begin(), labels.end(),
+                               [](double x, double y) { return std::abs(x - y) < 1e-10; }),
+                   labels.end());
+      const int nL = static_cast<int>(labels.size());
+      auto label_index = [&](double v) {
+        return static_cast<int>(std::lower_bound(labels.begin(), labels.end(), v - 1e-10) -
+                                labels.begin());
+      };
+      const double hstep = period / (n_angles - 1);
+      // number of grid angles tm_ia = hstep ia <= x
+      auto count_le = [&](double x) {
+        const double f = std::floor(x / hstep) + 1;
+        return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(n_angles)));
+      };
+      const int block = std::max(1, std::min(n_angles, (1 << 22) / std::max(1, 24 * nL)));
+      std::vector<double> diff;
+      for (int ib0 = 0; ib0 < n_angles && nL > 0; ib0 += block) {
+        const int ib1 = std::min(n_angles, ib0 + block), nb = ib1 - ib0;
+        diff.assign(static_cast<size_t>(nb + 1) * nL * 24, 0.0);
+        for (const Sub& x : subs) {
+          const size_t q = x.q, i = q % n;
+          const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+          const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                       b5 = w * R * Rp;
+          const double B[4] = {x.r1, std::min(x.r2, x.r1 + tau_), std::max(x.r2, x.r1 + tau_),
+                               x.r2 + tau_};
+          int lo[4];
+          for (int t = 0; t < 4; ++t) lo[t] = std::clamp(count_le(B[t]), ib0, ib1);
+          if (lo[0] == lo[3]) continue;
+          const double S0 = s0[q], C0 = c0[q];
+          const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+          // End terms (is, ic, izs, izc, iz) at a fixed rho, at the suction plane and at the
+          // discharge plane
+          auto fixed = [&](double uu, double ss, double cc, T4* e) {
+            const double ul = uu * Lt;
+            e[0] = {0, 0, -cc * ik, 0};
+            e[1] = {0, 0, ss * ik, 0};
+            e[2] = {0, 0, -ul * cc * ik + ss * ik2, Lt * cc * ik};
+            e[3] = {0, 0, ul * ss * ik + cc * ik2, -Lt * ss * ik};
+            e[4] = {0, 0, ul, -Lt};
+          };
+          T4 ea[5], eb[5], et[5], ed[5];
+          fixed(x.r1, x.s1, x.c1, ea);
+          fixed(x.r2, x.s2, x.c2, eb);
+          et[0] = {-C0 * ik, S0 * ik, 0, 0};
+          et[1] = {S0 * ik, C0 * ik, 0, 0};
+          et[2] = {S0 * ik2, C0 * ik2, 0, 0};
+          et[3] = {C0 * ik2, -S0 * ik2, 0, 0};
+          et[4] = {0, 0, 0, 0};
+          ed[0] = {-CL * ik, SL * ik, 0, 0};
+          ed[1] = {SL * ik, CL * ik, 0, 0};
+          ed[2] = {L_ * CL * ik + SL * ik2, -L_ * SL * ik + CL * ik2, 0, 0};
+          ed[3] = {-L_ * SL * ik + CL * ik2, -L_ * CL * ik - SL * ik2, 0, 0};
+          ed[4] = {0, 0, -L_, 0};
+          const int gi = label_index(x.G), hi = label_index(x.H);
+          // regime r: integral from lower end to upper end
+          const T4* lower[3] = {ea, x.r2 <= x.r1 + tau_ ? ea : ed, ed};
+          const T4* upper[3] = {et, x.r2 <= x.r1 + tau_ ? eb : et, eb};
+          for (int r = 0; r < 3; ++r) {
+            if (lo[r] == lo[r + 1]) continue;
+            double co[24];
+            for (int t = 0; t < 4; ++t) {
+              const double S1 = upper[r][0][t] - lower[r][0][t], C1 = upper[r][1][t] - lower[r][1][t],
+                           Zs = upper[r][2][t] - lower[r][2][t], Zc = upper[r][3][t] - lower[r][3][t],
+                           Z0 = upper[r][4][t] - lower[r][4][t];
+              co[0 * 4 + t] = -(b1 * S1 + b2 * C1);
+              co[1 * 4 + t] = -(b2 * S1 - b1 * C1);
+              co[2 * 4 + t] = -b3 * Z0;
+              co[3 * 4 + t] = -(b4 * S1 - b2 * Zs + b1 * Zc);
+              co[4 * 4 + t] = -(b1 * Zs + b2 * Zc - b4 * C1);
+              co[5 * 4 + t] = b5 * Z0;
+            }
+            double* d0g = &diff[(static_cast<size_t>(lo[r] - ib0) * nL + gi) * 24];
+            double* d1g = &diff[(static_cast<size_t>(lo[r + 1] - ib0) * nL + gi) * 24];
+            double* d0h = &diff[(static_cast<size_t>(lo[r] - ib0) * nL + hi) * 24];
+            double* d1h = &diff[(static_cast<size_t>(lo[r + 1] - ib0) * nL + hi) * 24];
+            for (int t = 0; t < 24; ++t) {
+              d0g[t] += co[t], d1g[t] -= co[t];
+              d0h[t] -= co[t], d1h[t] += co[t];
+            }
+          }
+        }
+        std::vector<double> run(static_cast<size_t>(nL) * 24, 0.0);
+        for (int ia = ib0; ia < ib1; ++ia) {
+          const double* d = &diff[static_cast<size_t>(ia - ib0) * nL * 24];
+          for (size_t t = 0; t < run.size(); ++t) run[t] += d[t];
+          const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
+          double* a = &acc[6 * ia];
+          for (int l = 0; l < nL; ++l) {
+            const double pr = pressure(tm + labels[l]);
+            const double* co = &run[static_cast<size_t>(l) * 24];
+            for (int c = 0; c < 6; ++c)
+              a[c] += pr * (co[4 * c] * ct + co[4 * c + 1] * st + co[4 * c + 2] + co[4 * c + 3] * tm);
+          }
+        }
+      }
+    }
     // Points outside, angles inside: the chamber index k of a line only grows with the male
     // angle, so it is updated by comparison instead of floor() at every angle.  k is the
     // largest integer with sig + k P <= (male angle) (sealed) or <= angle - tau/2 (unsealed).
@@ -470,6 +866,7 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
       const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
       const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
                    b5 = w * R * Rp;
+      if (grouped && (fast || !(p.radius()[i] > dc))) continue;
       const bool sealed = s.sealed[i];
       const double sig = sg[q] + (sealed ? 0.0 : 0.5 * tau_), smin = smn[q];
       const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
@@ -487,7 +884,9 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
         const double zs = cross ? (rs - tm) * Lt : 0.0;
         const double pn = pressure(tm - smin - k * P + s.offset);
         double* a = &acc[6 * ia];
-        if (m == 0) {
+        if (grouped) {
+          // the helix integrals are in the grouped sums; only the stretches beyond the chord
+        } else if (m == 0) {
           // Exact helix integrals, both segments folded into one weighted difference:
           // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
           double S1, C1, Zs, Zc, Z0;
@@ -522,6 +921,32 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m) const {
           } else {
             add_segment_trap(a, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
           }
+        }
+        if (fast) {
+          const auto& pl = lp[q];
+          if (pl.empty()) continue;
+          const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
+          const double t0 = tm - tau_;
+          for (const ChordPiece& c : pl) {
+            if (c.r2 <= t0 || c.r1 >= tm) continue;
+            double u1 = t0, s1 = sal, c1 = cal, u2 = tm, s2 = sa0, c2 = ca0;
+            if (c.r1 > t0) u1 = c.r1, s1 = c.s1, c1 = c.c1;
+            if (c.r2 < tm) u2 = c.r2, s2 = c.s2, c2 = c.c2;
+            const double poth = pressure(tm + c.G);
+            auto addp = [&](double ua, double sa, double ca, double ub, double sb, double cb,
+                            double pown) {
+              if (!(ub > ua) || poth == pown) return;
+              add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((ua - tm) * Lt, sa, ca, kap),
+                          end_terms((ub - tm) * Lt, sb, cb, kap));
+            };
+            if (cross && rs > u1 && rs < u2) {
+              addp(u1, s1, c1, rs, sx[i], cx[i], po_line);
+              addp(rs, sx[i], cx[i], u2, s2, c2, pn);
+            } else {
+              addp(u1, s1, c1, u2, s2, c2, (cross && rs >= u2) ? po_line : pn);
+            }
+          }
+          continue;
         }
         if (!(R > dc)) continue;
         // Stretches of this line beyond the cusp chord: polar angle (about the own centre, from
@@ -653,3 +1078,4 @@ Eigen::Matrix<double, Eigen::Dynamic, 5, Eigen::RowMajor> simple_support_reactio
 }
 
 }  // namespace screwdyn
+

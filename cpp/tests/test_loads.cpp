@@ -101,3 +101,51 @@ TEST_CASE("energy balance with the line-of-centres split: within 1 %") {
   }
   CHECK(6 * w == doctest::Approx(c.indicated_work()).epsilon(0.01));
 }
+
+TEST_CASE("grouped load sums equal the line-by-line evaluation") {
+  // Oracle: a second implementation.  loads(..., direct = true) integrates every helical line
+  // at every angle; the default sums lines by groove and chamber (prefix sums over seal angles)
+  // and sweeps the pieces beyond the cusp chord over the angles.  Same formulas, different
+  // order of summation: they must agree to round-off, for several lobe combinations and both
+  // partition rules, including an angle grid whose nodes hit seal angles exactly (181) and one
+  // that does not (97).
+  struct Case {
+    int nm, nf;
+    bool interpolate, line_of_centres;
+  };
+  for (const Case cs : {Case{6, 7, true, false}, Case{4, 5, true, false}, Case{5, 6, true, true},
+                        Case{6, 7, false, false}}) {
+    const double A = 0.036;
+    const auto g = generate_symmetric_circular(cs.nm, cs.nf, A, -1.0, 240);
+    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{cs.nm, cs.nf, A}),
+                       0.096, 3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
+                       0.5 * kPi / 180, cs.interpolate, cs.line_of_centres);
+    for (const int na : {181, 97}) {
+      const auto a = c.loads(na);
+      const auto b = c.loads(na, Derivative::Central, 0, true);
+      const double scale = std::max(a.male.cwiseAbs().maxCoeff(), a.female.cwiseAbs().maxCoeff());
+      CAPTURE(cs.nm);
+      CAPTURE(cs.interpolate);
+      CAPTURE(na);
+      CHECK((a.male - b.male).cwiseAbs().maxCoeff() < 1e-12 * scale);
+      CHECK((a.female - b.female).cwiseAbs().maxCoeff() < 1e-12 * scale);
+    }
+  }
+}
+
+TEST_CASE("chamber boundaries beyond the cusp chord: converged in the search step") {
+  // Oracle: self-convergence.  The other rotor's chamber label along a line beyond the chord
+  // is searched on nodes node_step apart (then bisected to round-off); a 4x finer search
+  // changes the loads by far less than their discretisation error (~1e-3, docs/loads.md).
+  const double A = 0.036;
+  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 400);
+  const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
+                     3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+  const auto a = c.loads(61);
+  const auto b = c.loads(61, Derivative::Central, 0, false, 0.0025);
+  const double scale = a.male.cwiseAbs().maxCoeff();
+  CHECK((a.male - b.male).cwiseAbs().maxCoeff() < 1e-5 * scale);
+  CHECK((a.female - b.female).cwiseAbs().maxCoeff() < 1e-4 * scale);
+  CHECK_THROWS_AS(c.loads(61, Derivative::Central, 0, false, 0.0), InvalidArgument);
+  CHECK_THROWS_AS(c.loads(61, Derivative::Central, 0, false, 0.5), InvalidArgument);
+}

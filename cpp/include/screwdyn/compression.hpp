@@ -78,7 +78,11 @@ class Compressor {
 
   const ChamberSide& side(int which) const { return which == 0 ? male_ : female_; }
 
-  LoadTable loads(int n_angles, Derivative d = Derivative::Central, int z_intervals = 0) const;
+  // direct: evaluate line by line (the reference for the grouped sums used by default).
+  // node_step: spacing in slice phase (rad) of the search for the other rotor's chamber
+  // boundaries along a line beyond the cusp chord (docs/loads.md, "Speed").
+  LoadTable loads(int n_angles, Derivative d = Derivative::Central, int z_intervals = 0,
+                  bool direct = false, double node_step = 0.01) const;
 
  private:
   void build_side(ChamberSide& s, bool is_male);

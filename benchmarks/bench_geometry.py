@@ -1,19 +1,28 @@
 """Benchmark of the geometry and compression-load engine (issues 4 and 5, "Speed").
 
-Run with ``PYTHONPATH=. python3 benchmarks/bench_geometry.py``.  Reports the best of a few
-repetitions (the machine may be shared): generating the 6/7 pair with 2000 points per lobe and
-its seal line, building the chamber cycle at 0.5 deg, and the full load table (181 angles,
-both rotors, 2000 points per lobe).
+Run with ``python3 benchmarks/bench_geometry.py`` (``--no-write`` to leave
+``benchmarks/results.md`` alone).  Reports the best of a few repetitions (the machine may be
+shared): generating the 6/7 pair with 2000 points per lobe and its seal line, building the
+chamber cycle at 0.5 deg, and the full load table (181 angles, both rotors, 2000 points per
+lobe), then the load table at 500 and 1000 points per lobe and with the paper's end-plane rule
+for unsealed points.
 """
 
 from __future__ import annotations
 
+import argparse
+import platform
+import sys
 import time
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
 import screwdyn
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_bearings import update_results  # noqa: E402
 
 
 def best_of(fn: Callable[[], object], repeat: int = 5) -> tuple[float, object]:
@@ -25,11 +34,12 @@ def best_of(fn: Callable[[], object], repeat: int = 5) -> tuple[float, object]:
     return best, out
 
 
-def main() -> None:
+def measure(repeat: int) -> str:
     n = 2000
     a = screwdyn.cases.PAPER1997_CENTER_DISTANCE
-    t_pair, (male, female) = best_of(lambda: screwdyn.generate_rotors(6, 7, a, points_per_lobe=n))
-    t_seal, seal = best_of(lambda: screwdyn.seal_line(male, female, a))
+    t_pair, (male, female) = best_of(
+        lambda: screwdyn.generate_rotors(6, 7, a, points_per_lobe=n), repeat)
+    t_seal, seal = best_of(lambda: screwdyn.seal_line(male, female, a), repeat)
 
     def build() -> screwdyn.Compressor:
         return screwdyn.Compressor(
@@ -38,19 +48,54 @@ def main() -> None:
             p_suction=310e3, p_discharge=1048e3, polytropic_index=1.4, seal=seal,
             angle_step=float(np.radians(0.5)))
 
-    t_cycle, comp = best_of(build)
-    t_loads, ld = best_of(lambda: comp.compression_loads(n_angles=181))
+    t_cycle, comp = best_of(build, repeat)
+    t_loads, ld = best_of(lambda: comp.compression_loads(n_angles=181), repeat)
     psi, _ = comp.volume_curve()
-    total = t_pair + t_seal + t_cycle
-    print(f"points per lobe                  {n} (male and female; {13 * n} on both rotors)")
-    print(f"generate 6/7 pair                {1e3 * t_pair:8.1f} ms")
-    print(f"seal line (meshing condition)    {1e3 * t_seal:8.1f} ms")
-    print(f"volume/pressure cycle ({psi.size} pts)  {1e3 * t_cycle:8.1f} ms")
-    print(f"  pair + seal + cycle            {1e3 * total:8.1f} ms   (target: well under 1 s)")
-    print(f"load table 181 angles, 2 rotors  {1e3 * t_loads:8.1f} ms   (target: well under 100 ms)")
+    rows = [
+        ("generate 6/7 pair, 2000 points/lobe", t_pair, ""),
+        ("seal line (meshing condition)", t_seal, ""),
+        (f"volume/pressure cycle ({psi.size} angles, 0.5 deg)", t_cycle, ""),
+        ("pair + seal + cycle", t_pair + t_seal + t_cycle, "target: well under 1 s"),
+        ("**full load table: 181 angles, both rotors, 2000 points/lobe**", t_loads,
+         "target: well under 100 ms"),
+    ]
+    for npl in (500, 1000):
+        m2, f2 = screwdyn.generate_rotors(6, 7, a, points_per_lobe=npl)
+        c2 = comp.replace(male=m2, female=f2, seal=screwdyn.seal_line(m2, f2, a))
+        t2, _ = best_of(lambda c2=c2: c2.compression_loads(n_angles=181), repeat)
+        rows.append((f"load table, {npl} points/lobe", t2, ""))
+    ce = comp.replace(unsealed="end-planes")
+    te, _ = best_of(lambda: ce.compression_loads(n_angles=181), min(repeat, 2))
+    rows.append(("load table, 2000 points/lobe, `unsealed=\"end-planes\"`", te,
+                 "beyond the chord: per-angle search (docs/loads.md)"))
     fx = ld.male[:, 0]
-    print(f"male Fx range                    {fx.min():.1f} .. {fx.max():.1f} N")
+    lines = [
+        "## Geometry and compression loads (paper's 6/7 case)",
+        "",
+        "| step | wall (best) | note |",
+        "|---|---|---|",
+        *(f"| {name} | {1e3 * t:.1f} ms | {note} |" for name, t, note in rows),
+        "",
+        f"Best of {repeat} runs (2 for end-planes) of perf_counter around the Python call, one "
+        f"core; male Fx {fx.min():.1f} .. {fx.max():.1f} N.  numpy {np.__version__}, Python "
+        f"{platform.python_version()}.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="fewer repetitions")
+    ap.add_argument("--no-write", action="store_true", help="do not update results.md")
+    args = ap.parse_args(argv)
+    table = measure(2 if args.quick else 5)
+    print(table)
+    if not args.no_write:
+        update_results("geometry", table)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

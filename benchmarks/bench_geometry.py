@@ -65,9 +65,9 @@ def measure(repeat: int) -> str:
         t2, _ = best_of(lambda c2=c2: c2.compression_loads(n_angles=181), repeat)
         rows.append((f"load table, {npl} points/lobe", t2, ""))
     ce = comp.replace(unsealed="end-planes")
-    te, _ = best_of(lambda: ce.compression_loads(n_angles=181), min(repeat, 2))
+    te, _ = best_of(lambda: ce.compression_loads(n_angles=181), repeat)
     rows.append(("load table, 2000 points/lobe, `unsealed=\"end-planes\"`", te,
-                 "beyond the chord: per-angle search (docs/loads.md)"))
+                 "the paper's rule for unsealed points (docs/loads.md)"))
     fx = ld.male[:, 0]
     lines = [
         "## Geometry and compression loads (paper's 6/7 case)",
@@ -76,7 +76,7 @@ def measure(repeat: int) -> str:
         "|---|---|---|",
         *(f"| {name} | {1e3 * t:.1f} ms | {note} |" for name, t, note in rows),
         "",
-        f"Best of {repeat} runs (2 for end-planes) of perf_counter around the Python call, one "
+        f"Best of {repeat} runs of perf_counter around the Python call, one "
         f"core; male Fx {fx.min():.1f} .. {fx.max():.1f} N.  numpy {np.__version__}, Python "
         f"{platform.python_version()}.",
         "",

@@ -20,5 +20,6 @@ cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREWDYN_TESTS=O
       -DSCREWDYN_PYTHON=OFF >/dev/null
 cmake --build build/ctest -j "$jobs"
 valgrind --quiet --error-exitcode=3 --leak-check=full --show-leak-kinds=definite,indirect,possible \
-  --errors-for-leak-kinds=definite,indirect,possible ./build/ctest/screwdyn_tests
+  --errors-for-leak-kinds=definite,indirect,possible ./build/ctest/screwdyn_tests \
+  --test-case-exclude="loads against a brute-force*"  # ~1 min under memcheck; ASan runs it
 echo "valgrind: 0 errors, 0 leaks"

@@ -409,42 +409,24 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
   const double A = g.center_distance, ratio = g.ratio();
   const double Rmo = seal_.male().max_radius(), Rfo = seal_.female().max_radius();
   const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
-  struct OtherTab {
-    const Profile* p;
-    const ChamberSide* s;
-  };
-  const OtherTab tabs[2] = {{&seal_.male(), &male_}, {&seal_.female(), &female_}};
-  // chamber psi of the line of point (table angle th, any copy) of rotor `o` at male phase rho
-  auto column_psi = [&](int o, double th, double rho, double tm) {
-    const Profile& p = *tabs[o].p;
-    const ChamberSide& s = *tabs[o].s;
-    const int n = p.size(), N = p.lobes();
-    double red;
-    int i = p.locate(th, &red);
-    int c = static_cast<int>(std::lround((th - red) / p.pitch()));
-    const double tnext = i + 1 < n ? p.theta()[i + 1] : p.theta()[0] + p.pitch();
-    if (tnext - red < red - p.theta()[i]) {
-      if (++i == n) i = 0, ++c;
-    }
-    c = ((c % N) + N) % N;
-    const double sig = s.sigma[i] + c * s.shift, smin = s.sigma_min[i] + c * s.shift;
-    const double k = s.sealed[i] ? std::floor((rho - sig) / s.period)
-                                 : std::floor((tm - sig - 0.5 * tau_) / s.period);
-    return tm - smin - k * s.period + s.offset;
-  };
-  constexpr int kSub = 4;  // coarse intervals of a line's stretch beyond the chord
-  // Fast path (every column of the other rotor is split at a seal angle, i.e. the label does
-  // not depend on the male angle except through the slice phase): along a line, the point of
-  // rotor `side` in the slice of phase rho = tm + z tau/L sits at the fixed polar angle
-  // theta + rate rho, so the other rotor's label minus tm is a function G(rho) of the line
-  // alone.  Its pieces beyond the chord are found once per line (nodes every node_step rad of
-  // rho, each change located by bisection to round-off) and reused at every male angle.
-  // Copies of a point pass the same places one male pitch apart (theta + j pitch + rate rho
-  // = theta + rate (rho + j D), D = pitch/rate = +-2pi/N_m), so copy 0 is searched over the
-  // union of the copies' ranges and the others take its pieces shifted by j D (their labels
-  // differ by a constant, found and checked at every piece).
+  // Along a line, the point of rotor `side` in the slice of phase rho = tm + z tau/L sits at
+  // the fixed polar angle theta + rate rho, so the other rotor's label minus tm is a function
+  // G(rho) of the line alone (for columns split at a seal angle; an unsealed column's label
+  // depends on tm itself, see `run` below).  The pieces of constant label beyond the chord are
+  // found once per line (nodes every node_step rad of rho, each change located by bisection to
+  // round-off) and reused at every male angle.  Copies of a point pass the same places one male
+  // pitch apart (theta + j pitch + rate rho = theta + rate (rho + j D), D = pitch/rate =
+  // +-2pi/N_m), so copy 0 is searched over the union of the copies' ranges and the others take
+  // its pieces shifted by j D, with their own labels evaluated inside each piece.
   struct ChordPiece {
     double r1, r2, G, s1, c1, s2, c2;
+    // Unsealed columns of the other rotor (run >= 0): label -smo - k P_o + offset_o with
+    // k = floor((tm - sigma(rho)) / P_o); sigma (the columns' seal angle + tau/2) is sampled
+    // at run_rho/run_sig[run, run + nrun) for copy 0; this copy has rho = rho_0 + rsh and
+    // sigma = sigma_0 + ssh.
+    double smo = 0.0, rsh = 0.0, ssh = 0.0;
+    int run = -1, nrun = 0;
+    bool mono = true;
   };
   for (int side = 0; side < 2; ++side) {
     const ChamberSide& s = side == 0 ? male_ : female_;
@@ -473,15 +455,17 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
     // distance from the own centre to the cusp chord, and the direction of the other centre
     const double dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
     LoadMatrix& res = side == 0 ? out.male : out.female;
-    // Fast path: pieces of G(rho) beyond the chord per line (see node_step above).
-    const bool fast = interp_;
-    std::vector<std::vector<ChordPiece>> lp(fast ? tot : 0);
-    if (fast) {
+    // Pieces of the other rotor's label beyond the chord, per line (see ChordPiece above).
+    const ChamberSide& os = side == 0 ? female_ : male_;
+    const double Po = os.period, iPo = 1.0 / Po;
+    std::vector<std::vector<ChordPiece>> lp(tot);
+    std::vector<double> run_rho, run_sig;
+    {
       const double D = (side == 0 ? 1.0 : -1.0) * period;  // copy shift in rho
       const double dlo = -tau_ - 1e-9, dhi = period + 1e-9;
-      // The other rotor's column label (column_psi with tm = 0) with an O(1) bucketed locate.
+      // The other rotor's column at a point of the slice of phase rho, with an O(1) bucketed
+      // locate of the nearest table point.
       const Profile& op = side == 0 ? seal_.female() : seal_.male();
-      const ChamberSide& os = side == 0 ? female_ : male_;
       const int on = op.size(), oN = op.lobes();
       const double oth0 = op.theta()[0], opitch = op.pitch(), iopitch = 1.0 / opitch;
       const int nbk = 4 * on;
@@ -491,7 +475,11 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
         while (i + 1 < on && op.theta()[i + 1] - oth0 <= x) ++i;
         bidx[b] = i;
       }
-      auto label_sc = [&](double sq, double cq, double R, double rho) {
+      struct Col {
+        bool sealed;
+        double G, smo, sig;  // G: label minus tm (sealed); sig: seal angle + tau/2 (unsealed)
+      };
+      auto column = [&](double sq, double cq, double R, double rho) {
         const double th = side == 0 ? std::atan2(R * sq, R * cq - A) + ratio * rho
                                     : std::atan2(R * sq, A + R * cq) - rho;
         double a = th - oth0;
@@ -508,12 +496,18 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
         int c = static_cast<int>(std::fmod(cyc, static_cast<double>(oN)));
         if (c < 0) c += oN;
         const double sgo = os.sigma[i] + c * os.shift, smo = os.sigma_min[i] + c * os.shift;
-        const double k = std::floor((rho - sgo) / os.period);
-        return -smo - k * os.period + os.offset;
+        if (!os.sealed[i]) return Col{false, 0.0, smo, sgo + 0.5 * tau_};
+        return Col{true, -smo - std::floor((rho - sgo) * iPo) * Po + os.offset, smo, 0.0};
       };
-      auto label = [&](double th_line, double R, double rho) {
+      // search key: the label for sealed columns, one key per groove for unsealed ones
+      constexpr double kRunKey = 1e4;
+      auto key_sc = [&](double sq, double cq, double R, double rho) {
+        const Col c = column(sq, cq, R, rho);
+        return c.sealed ? c.G : kRunKey + c.smo;
+      };
+      auto key = [&](double th_line, double R, double rho) {
         const double gq = th_line + rate * rho;
-        return label_sc(std::sin(gq), std::cos(gq), R, rho);
+        return key_sc(std::sin(gq), std::cos(gq), R, rho);
       };
       auto same = [](double x, double y) { return std::abs(x - y) < 1e-9; };
       // pieces of the line at table angle th_line (copy included) over rho in [lo, hi]
@@ -530,7 +524,7 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
           ra = std::max(ra, lo), rb = std::min(rb, hi);
           if (!(rb > ra)) continue;
           const int nn = std::max(1, static_cast<int>(std::ceil((rb - ra) / node_step)));
-          double left = ra, gl = label(th_line, R, ra);
+          double left = ra, gl = key(th_line, R, ra);
           auto push = [&](double x1, double x2, double g) {
             if (!(x2 > x1)) return;
             if (!outp.empty() && outp.back().r2 == x1 && same(outp.back().G, g)) {
@@ -547,45 +541,138 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
             const double xr = kk == nn ? rb : ra + (rb - ra) * kk / nn;
             const double sn1 = sn * cdg + cn * sdg;
             cn = cn * cdg - sn * sdg, sn = sn1;
-            const double gr = kk == nn ? label(th_line, R, xr) : label_sc(sn, cn, R, xr);
+            const double gr = kk == nn ? key(th_line, R, xr) : key_sc(sn, cn, R, xr);
             while (!same(gr, gl)) {
-              double u = xl, v = xr;  // label(u) == gl, label(v) != gl
+              double u = xl, v = xr;  // key(u) == gl, key(v) != gl
               for (int it = 0; it < 60 && v - u > 1e-12 * (1.0 + std::abs(u)); ++it) {
                 const double mid = 0.5 * (u + v);
-                if (same(label(th_line, R, mid), gl)) u = mid; else v = mid;
+                if (same(key(th_line, R, mid), gl)) u = mid; else v = mid;
               }
               const double xc = 0.5 * (u + v);
               push(left, xc, gl);
-              left = xc, xl = v, gl = label(th_line, R, v);
+              left = xc, xl = v, gl = key(th_line, R, v);
             }
             xl = xr;
           }
           push(left, rb, gl);
         }
       };
+      // seal angles of the unsealed columns along a run piece: cell-centred samples every
+      // node_step / 8 (nearest table point, as the label), linear in between
+      const double hs = node_step / 8;
       std::vector<ChordPiece> base;
+      std::vector<double> base_smo;
       for (int i = 0; i < n; ++i) {
         const double R = p.radius()[i];
         if (!(R > dc)) continue;
         const double half = std::acos(dc / R), th = p.theta()[i];
-        base.clear();
+        base.clear(), base_smo.clear();
         search(th, R, half, dlo + std::min(0.0, (N - 1) * D), dhi + std::max(0.0, (N - 1) * D),
                base);
+        for (ChordPiece& b : base) {
+          base_smo.push_back(b.G - kRunKey);
+          if (!(b.G > 0.5 * kRunKey)) continue;
+          const int ns = std::max(2, static_cast<int>(std::ceil((b.r2 - b.r1) / hs)));
+          b.run = static_cast<int>(run_rho.size()), b.nrun = ns;
+          int up = 0, down = 0, valid = 0;
+          for (int k = 0; k < ns; ++k) {
+            const double x = b.r1 + (b.r2 - b.r1) * (k + 0.5) / ns, gq = th + rate * x;
+            const Col c = column(std::sin(gq), std::cos(gq), R, x);
+            run_rho.push_back(x);
+            // a sealed column between two nodes (a flip the search stepped over): take the
+            // neighbouring unsealed sample's value
+            run_sig.push_back(c.sealed ? std::nan("") : c.sig);
+            valid += !c.sealed;
+          }
+          double* sv = &run_sig[b.run];
+          if (valid == 0) {
+            for (int k = 0; k < ns; ++k) sv[k] = 0.0;  // cannot happen: the key says unsealed
+          } else {
+            for (int k = 1; k < ns; ++k)
+              if (std::isnan(sv[k])) sv[k] = sv[k - 1];
+            for (int k = ns - 2; k >= 0; --k)
+              if (std::isnan(sv[k])) sv[k] = sv[k + 1];
+          }
+          for (int k = 1; k < ns; ++k) up += sv[k] > sv[k - 1], down += sv[k] < sv[k - 1];
+          b.mono = up == 0 || down == 0;
+        }
         for (int j = 0; j < N; ++j) {
           auto& dst = lp[static_cast<size_t>(j) * n + i];
           const double thj = th + j * p.pitch();
-          for (const ChordPiece& b : base) {
+          for (size_t ib = 0; ib < base.size(); ++ib) {
+            const ChordPiece& b = base[ib];
             const double r1 = std::max(dlo, b.r1 - j * D), r2 = std::min(dhi, b.r2 - j * D);
             if (!(r2 > r1)) continue;
-            // the label of this copy, evaluated inside the piece (the positions are exact
-            // images; the value is this copy's own)
-            const double g = label(thj, R, 0.5 * (r1 + r2));
-            dst.push_back(ChordPiece{r1, r2, g, std::sin(thj + rate * r1), std::cos(thj + rate * r1),
-                                     std::sin(thj + rate * r2), std::cos(thj + rate * r2)});
+            // this copy's column inside the piece (the positions are exact images)
+            const double xm = 0.5 * (r1 + r2), gm = thj + rate * xm;
+            const Col c = column(std::sin(gm), std::cos(gm), R, xm);
+            ChordPiece pc{r1, r2, c.sealed ? c.G : 0.0, std::sin(thj + rate * r1),
+                          std::cos(thj + rate * r1), std::sin(thj + rate * r2),
+                          std::cos(thj + rate * r2)};
+            if (b.run >= 0 && !c.sealed) {
+              pc.run = b.run, pc.nrun = b.nrun, pc.mono = b.mono;
+              pc.smo = c.smo, pc.rsh = -j * D, pc.ssh = c.smo - base_smo[ib];
+            }
+            dst.push_back(pc);
           }
         }
       }
     }
+    // Adds the part [v1, v2] of the run piece c of line q at male angle tm, with the line's own
+    // pressure pown: cut where an unsealed column's chamber changes (sigma linear between
+    // the samples).
+    auto run_part = [&](double* a, double tm, size_t q, const ChordPiece& c, double v1, double s1,
+                        double c1, double v2, double s2, double c2, double pown) {
+      if (!(v2 > v1)) return;
+      const double* rr = &run_rho[c.run];
+      const double* ss = &run_sig[c.run];
+      const int ns = c.nrun;
+      const size_t i = q % n;
+      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+      const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
+      auto first_after = [&](double v) {  // first sample index with rho > v
+        return static_cast<int>(std::upper_bound(rr, rr + ns, v - c.rsh) - rr);
+      };
+      auto sigma_at = [&](double v) {
+        const int j = first_after(v);
+        if (j == 0) return ss[0] + c.ssh;
+        if (j == ns) return ss[ns - 1] + c.ssh;
+        const double t = (v - c.rsh - rr[j - 1]) / (rr[j] - rr[j - 1]);
+        return ss[j - 1] + t * (ss[j] - ss[j - 1]) + c.ssh;
+      };
+      auto kof = [&](double sgv) { return std::floor((tm - sgv) * iPo); };
+      auto add = [&](double x1, double sx1, double cx1, double x2, double sx2, double cx2,
+                     double k) {
+        if (!(x2 > x1)) return;
+        const double poth = pressure(tm - c.smo - k * Po + os.offset);
+        if (poth == pown) return;
+        add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((x1 - tm) * Lt, sx1, cx1, kap),
+                    end_terms((x2 - tm) * Lt, sx2, cx2, kap));
+      };
+      double sgs = sigma_at(v1), kc = kof(sgs);
+      if (c.mono && kof(sigma_at(v2)) == kc) {
+        add(v1, s1, c1, v2, s2, c2, kc);
+        return;
+      }
+      double x = v1, sxx = s1, cxx = c1, xs = v1;
+      for (int j = first_after(v1);; ++j) {
+        const bool last = !(j < ns && rr[j] + c.rsh < v2);
+        const double xr = last ? v2 : rr[j] + c.rsh;
+        const double sgr = last ? sigma_at(v2) : ss[j] + c.ssh, kr = kof(sgr);
+        for (int guard = 0; kr != kc && guard < 64; ++guard) {  // |kr - kc| <= span / P_o + 1
+          const double kn = kr > kc ? kc + 1 : kc - 1;
+          const double lev = tm - std::max(kc, kn) * Po;  // floor switches where sigma = lev
+          const double t = sgr != sgs ? std::clamp((lev - sgs) / (sgr - sgs), 0.0, 1.0) : 0.0;
+          const double xb = std::clamp(xs + t * (xr - xs), x, v2);
+          const double gb = thq + rate * xb, sb = std::sin(gb), cb = std::cos(gb);
+          add(x, sxx, cxx, xb, sb, cb, kc);
+          x = xb, sxx = sb, cxx = cb, kc = kn;
+        }
+        if (last) break;
+        xs = xr, sgs = sgr;
+      }
+      add(x, sxx, cxx, v2, s2, c2, kc);
+    };
     std::vector<double> tmv(n_angles), stv(n_angles), ctv(n_angles), acc(6 * n_angles, 0.0);
     for (int ia = 0; ia < n_angles; ++ia) {
       tmv[ia] = period * ia / (n_angles - 1);
@@ -722,26 +809,39 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
         }
       }
     }
-    // Beyond the chord, grouped (fast path with m = 0): every piece of every line is further
-    // split where the line's own label changes (rho = sig + k P: the own label, too, is a
-    // function of rho alone), so a piece carries (p(tm + G) - p(tm + H)) times integrals whose
-    // dependence on tm is linear in (cos rate tm, sin rate tm, 1, tm).  Over the male angles a
-    // piece is first clipped by the suction plane (rho = tm), then whole, then clipped by the
-    // discharge plane (rho = tm - tau): three index ranges of angles with fixed coefficients.
-    // They are added per label into difference arrays over the angle index and summed.
-    if (grouped && fast) {
+    // Beyond the chord, grouped (m = 0): every piece of every line is further split where the
+    // line's own label changes (rho = sig + k P: for a sealed line the own label, too, is a
+    // function of rho alone; an unsealed line's label is constant along it and changes with
+    // tm), then swept over the angles (below).
+    // A line's own label at male angle tm: chamber index k, the largest with sig + k P <= tm.
+    auto own_k = [&](double sig, double tm) {
+      double k = std::floor((tm - sig) * iP);
+      if (sig + k * P > tm) k -= 1;
+      if (sig + (k + 1) * P <= tm) k += 1;
+      return k;
+    };
+    if (grouped) {
       using T4 = std::array<double, 4>;  // over (cos rate tm, sin rate tm, 1, tm)
       struct Sub {
         double r1, r2, G, H, s1, c1, s2, c2;
         size_t q;
+        const ChordPiece* piece;  // run pieces: label per angle (run_part)
+        bool own_unsealed;        // own label H(tm) from hsig (the end-plane rule)
+        double hsig;
       };
       std::vector<Sub> subs;
       std::vector<double> labels;
       for (size_t q = 0; q < tot; ++q) {
-        const double sig = sg[q], sminq = smn[q];
         const int i = static_cast<int>(q % n);
+        const double sig = sg[q], sminq = smn[q];
         const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
         for (const ChordPiece& c : lp[q]) {
+          const ChordPiece* pc = c.run >= 0 ? &c : nullptr;
+          if (!s.sealed[i]) {  // own label constant along the line, changes with tm
+            subs.push_back(Sub{c.r1, c.r2, c.G, 0.0, c.s1, c.c1, c.s2, c.c2, q, pc, true,
+                               sig + 0.5 * tau_});
+            continue;
+          }
           // own chamber boundaries rho = sig + k P inside the piece
           double k = std::floor((c.r1 - sig) * iP);
           if (sig + k * P > c.r1) k -= 1;
@@ -751,16 +851,25 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
             const double H = -sminq - k * P + s.offset;
             if (b < c.r2) {
               const double sb = std::sin(thq + rate * b), cb = std::cos(thq + rate * b);
-              if (b > u) subs.push_back(Sub{u, b, c.G, H, su, cu, sb, cb, q});
+              if (b > u) subs.push_back(Sub{u, b, c.G, H, su, cu, sb, cb, q, pc, false, 0.0});
               u = b, su = sb, cu = cb, k += 1;
             } else {
-              subs.push_back(Sub{u, c.r2, c.G, H, su, cu, c.s2, c.c2, q});
+              subs.push_back(Sub{u, c.r2, c.G, H, su, cu, c.s2, c.c2, q, pc, false, 0.0});
               break;
             }
           }
         }
       }
-      for (const Sub& x : subs) labels.push_back(x.G), labels.push_back(x.H);
+      for (const Sub& x : subs) {
+        if (x.piece) continue;
+        labels.push_back(x.G);
+        if (!x.own_unsealed) {
+          labels.push_back(x.H);
+        } else {
+          for (double k = own_k(x.hsig, tmv.front()); k <= own_k(x.hsig, tmv.back()); k += 1)
+            labels.push_back(-smn[x.q] - k * P + s.offset);
+        }
+      }
       std::sort(labels.begin(), labels.end());
       labels.erase(std::unique(labels.begin(), labels.end(),
                                [](double x, double y) { return std::abs(x - y) < 1e-10; }),
@@ -776,12 +885,40 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
         const double f = std::floor(x / hstep) + 1;
         return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(n_angles)));
       };
+      // Run pieces: evaluated per angle (the unsealed column's chamber changes with tm).
+      for (const Sub& x : subs) {
+        if (!x.piece) continue;
+        const size_t q = x.q;
+        const double S0 = s0[q], C0 = c0[q];
+        const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+        for (int ia = count_le(x.r1), ie = count_le(x.r2 + tau_); ia < ie; ++ia) {
+          const double tm = tmv[ia], ct = ctv[ia], st = stv[ia], t0 = tm - tau_;
+          if (x.r2 <= t0 || x.r1 >= tm) continue;
+          double u1 = t0, s1 = SL * ct + CL * st, c1 = CL * ct - SL * st;
+          double u2 = tm, s2 = S0 * ct + C0 * st, c2 = C0 * ct - S0 * st;
+          if (x.r1 > t0) u1 = x.r1, s1 = x.s1, c1 = x.c1;
+          if (x.r2 < tm) u2 = x.r2, s2 = x.s2, c2 = x.c2;
+          const double H =
+              x.own_unsealed ? -smn[q] - own_k(x.hsig, tm) * P + s.offset : x.H;
+          run_part(&acc[6 * ia], tm, q, *x.piece, u1, s1, c1, u2, s2, c2, pressure(tm + H));
+        }
+      }
+      // Other pieces: swept over the angles.  A piece contributes (p(tm + G) - p(tm + H))
+      // times integrals linear in (cos rate tm, sin rate tm, 1, tm): clipped by the suction
+      // plane (rho = tm), whole, clipped by the discharge plane (rho = tm - tau) -- three
+      // index ranges of angles with fixed coefficients, added per label into difference arrays.
       const int block = std::max(1, std::min(n_angles, (1 << 22) / std::max(1, 24 * nL)));
       std::vector<double> diff;
       for (int ib0 = 0; ib0 < n_angles && nL > 0; ib0 += block) {
         const int ib1 = std::min(n_angles, ib0 + block), nb = ib1 - ib0;
         diff.assign(static_cast<size_t>(nb + 1) * nL * 24, 0.0);
+        auto add_range = [&](int l0, int l1, int label, const double* co, double sign) {
+          double* d0 = &diff[(static_cast<size_t>(l0 - ib0) * nL + label) * 24];
+          double* d1 = &diff[(static_cast<size_t>(l1 - ib0) * nL + label) * 24];
+          for (int t = 0; t < 24; ++t) d0[t] += sign * co[t], d1[t] -= sign * co[t];
+        };
         for (const Sub& x : subs) {
+          if (x.piece) continue;
           const size_t q = x.q, i = q % n;
           const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
           const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
@@ -816,7 +953,7 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
           ed[2] = {L_ * CL * ik + SL * ik2, -L_ * SL * ik + CL * ik2, 0, 0};
           ed[3] = {-L_ * SL * ik + CL * ik2, -L_ * CL * ik - SL * ik2, 0, 0};
           ed[4] = {0, 0, -L_, 0};
-          const int gi = label_index(x.G), hi = label_index(x.H);
+          const int gi = label_index(x.G);
           // regime r: integral from lower end to upper end
           const T4* lower[3] = {ea, x.r2 <= x.r1 + tau_ ? ea : ed, ed};
           const T4* upper[3] = {et, x.r2 <= x.r1 + tau_ ? eb : et, eb};
@@ -834,13 +971,20 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
               co[4 * 4 + t] = -(b1 * Zs + b2 * Zc - b4 * C1);
               co[5 * 4 + t] = b5 * Z0;
             }
-            double* d0g = &diff[(static_cast<size_t>(lo[r] - ib0) * nL + gi) * 24];
-            double* d1g = &diff[(static_cast<size_t>(lo[r + 1] - ib0) * nL + gi) * 24];
-            double* d0h = &diff[(static_cast<size_t>(lo[r] - ib0) * nL + hi) * 24];
-            double* d1h = &diff[(static_cast<size_t>(lo[r + 1] - ib0) * nL + hi) * 24];
-            for (int t = 0; t < 24; ++t) {
-              d0g[t] += co[t], d1g[t] -= co[t];
-              d0h[t] -= co[t], d1h[t] += co[t];
+            add_range(lo[r], lo[r + 1], gi, co, 1.0);
+            if (!x.own_unsealed) {
+              add_range(lo[r], lo[r + 1], label_index(x.H), co, -1.0);
+              continue;
+            }
+            // own label changing with tm: cut the range where the chamber index steps
+            for (int ia = lo[r]; ia < lo[r + 1];) {
+              const double k = own_k(x.hsig, tmv[ia]);
+              const int ic = static_cast<int>(
+                  std::lower_bound(tmv.begin() + ia, tmv.begin() + lo[r + 1],
+                                   x.hsig + (k + 1) * P) - tmv.begin());
+              add_range(ia, std::max(ic, ia + 1), label_index(-smn[q] - k * P + s.offset), co,
+                        -1.0);
+              ia = std::max(ic, ia + 1);
             }
           }
         }
@@ -866,7 +1010,7 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
       const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
       const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
                    b5 = w * R * Rp;
-      if (grouped && (fast || !(p.radius()[i] > dc))) continue;
+      if (grouped) continue;  // all of it is in the grouped sums and the sweep
       const bool sealed = s.sealed[i];
       const double sig = sg[q] + (sealed ? 0.0 : 0.5 * tau_), smin = smn[q];
       const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
@@ -884,9 +1028,7 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
         const double zs = cross ? (rs - tm) * Lt : 0.0;
         const double pn = pressure(tm - smin - k * P + s.offset);
         double* a = &acc[6 * ia];
-        if (grouped) {
-          // the helix integrals are in the grouped sums; only the stretches beyond the chord
-        } else if (m == 0) {
+        if (m == 0) {
           // Exact helix integrals, both segments folded into one weighted difference:
           // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
           double S1, C1, Zs, Zc, Z0;
@@ -922,87 +1064,32 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
             add_segment_trap(a, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
           }
         }
-        if (fast) {
-          const auto& pl = lp[q];
-          if (pl.empty()) continue;
-          const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
-          const double t0 = tm - tau_;
-          for (const ChordPiece& c : pl) {
-            if (c.r2 <= t0 || c.r1 >= tm) continue;
-            double u1 = t0, s1 = sal, c1 = cal, u2 = tm, s2 = sa0, c2 = ca0;
-            if (c.r1 > t0) u1 = c.r1, s1 = c.s1, c1 = c.c1;
-            if (c.r2 < tm) u2 = c.r2, s2 = c.s2, c2 = c.c2;
-            const double poth = pressure(tm + c.G);
-            auto addp = [&](double ua, double sa, double ca, double ub, double sb, double cb,
-                            double pown) {
-              if (!(ub > ua) || poth == pown) return;
-              add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((ua - tm) * Lt, sa, ca, kap),
-                          end_terms((ub - tm) * Lt, sb, cb, kap));
-            };
-            if (cross && rs > u1 && rs < u2) {
-              addp(u1, s1, c1, rs, sx[i], cx[i], po_line);
-              addp(rs, sx[i], cx[i], u2, s2, c2, pn);
-            } else {
-              addp(u1, s1, c1, u2, s2, c2, (cross && rs >= u2) ? po_line : pn);
-            }
-          }
-          continue;
-        }
-        if (!(R > dc)) continue;
-        // Stretches of this line beyond the cusp chord: polar angle (about the own centre, from
-        // the direction of the other centre) within +-acos(dc/R).
-        const double half = std::acos(dc / R);
-        const double phi0 = p.theta()[i] + (q / n) * p.pitch() + rate * tm - cdir;  // at z = 0
-        const double pa = phi0 - kap * L_, lo = std::min(pa, phi0), hi = std::max(pa, phi0);
+        // Beyond the chord: the line's pieces, own label split at the seal crossing.
+        const auto& pl = lp[q];
+        if (pl.empty()) continue;
         const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
-        for (double nw = std::ceil((lo - half) / (2 * kPi)); nw * 2 * kPi - half < hi; nw += 1) {
-          const double f1 = std::max(lo, nw * 2 * kPi - half), f2 = std::min(hi, nw * 2 * kPi + half);
-          if (!(f2 > f1)) continue;
-          double za = (f1 - phi0) / kap, zb = (f2 - phi0) / kap;
-          if (za > zb) std::swap(za, zb);
-          za = std::max(za, -L_), zb = std::min(zb, 0.0);
-          // The other rotor's label is piecewise constant along the stretch: coarse nodes,
-          // then bisection for the position of each change (to 1e-4 of the stretch).
-          auto label_at = [&](double zq) {
-            const double gq = phi0 + kap * zq + cdir, rho = tm + zq * tau_ / L_;
-            const double sq = std::sin(gq), cq = std::cos(gq);
-            return side == 0 ? column_psi(1, std::atan2(R * sq, R * cq - A) + ratio * rho, rho, tm)
-                             : column_psi(0, std::atan2(R * sq, A + R * cq) - rho, rho, tm);
-          };
-          auto piece = [&](double z1, double z2, double psi_o) {
-            if (!(z2 > z1)) return;
-            const double poth = pressure(psi_o);
-            auto add = [&](double u1, double u2, double pown) {
-              if (!(u2 > u1) || poth == pown) return;
-              const double g1 = phi0 + kap * u1 + cdir, g2 = phi0 + kap * u2 + cdir;
-              add_segment(a, (poth - pown) * w, R, Rp, kap,
-                          end_terms(u1, std::sin(g1), std::cos(g1), kap),
-                          end_terms(u2, std::sin(g2), std::cos(g2), kap));
-            };
-            if (cross && zs > z1 && zs < z2) {
-              add(z1, zs, po_line);
-              add(zs, z2, pn);
-            } else {
-              add(z1, z2, (cross && 0.5 * (z1 + z2) < zs) ? po_line : pn);
+        const double t0 = tm - tau_;
+        for (const ChordPiece& c : pl) {
+          if (c.r2 <= t0 || c.r1 >= tm) continue;
+          double u1 = t0, s1 = sal, c1 = cal, u2 = tm, s2 = sa0, c2 = ca0;
+          if (c.r1 > t0) u1 = c.r1, s1 = c.s1, c1 = c.c1;
+          if (c.r2 < tm) u2 = c.r2, s2 = c.s2, c2 = c.c2;
+          const double poth = c.run >= 0 ? 0.0 : pressure(tm + c.G);
+          auto addp = [&](double ua, double sa, double ca, double ub, double sb, double cb,
+                          double pown) {
+            if (c.run >= 0) {
+              run_part(a, tm, q, c, ua, sa, ca, ub, sb, cb, pown);
+              return;
             }
+            if (!(ub > ua) || poth == pown) return;
+            add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((ua - tm) * Lt, sa, ca, kap),
+                        end_terms((ub - tm) * Lt, sb, cb, kap));
           };
-          const double h = (zb - za) / kSub;
-          double zl = za, pl = label_at(za);
-          for (int j = 1; j <= kSub; ++j) {
-            const double zr = j == kSub ? zb : za + j * h, pr = label_at(zr);
-            if (std::abs(pr - pl) < 1e-9) {
-              piece(zl, zr, pl);
-            } else {
-              double u = zl, v = zr;
-              for (int it = 0; it < 14; ++it) {
-                const double mid = 0.5 * (u + v);
-                if (std::abs(label_at(mid) - pl) < 1e-9) u = mid; else v = mid;
-              }
-              const double zj = 0.5 * (u + v);
-              piece(zl, zj, pl);
-              piece(zj, zr, pr);
-            }
-            zl = zr, pl = pr;
+          if (cross && rs > u1 && rs < u2) {
+            addp(u1, s1, c1, rs, sx[i], cx[i], po_line);
+            addp(rs, sx[i], cx[i], u2, s2, c2, pn);
+          } else {
+            addp(u1, s1, c1, u2, s2, c2, (cross && rs >= u2) ? po_line : pn);
           }
         }
       }

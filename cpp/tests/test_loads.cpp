@@ -149,3 +149,110 @@ TEST_CASE("chamber boundaries beyond the cusp chord: converged in the search ste
   CHECK_THROWS_AS(c.loads(61, Derivative::Central, 0, false, 0.0), InvalidArgument);
   CHECK_THROWS_AS(c.loads(61, Derivative::Central, 0, false, 0.5), InvalidArgument);
 }
+
+namespace {
+// Brute force for the oracle below: midpoint rule along every helical line, each sample point
+// carrying the pressure found from the definitions -- its own chamber, or beyond the cusp
+// chord the chamber of the other rotor's nearest table column at the same fixed-frame point.
+LoadTable brute_force_loads(const Compressor& c, int n_angles, int nz) {
+  const auto& g = c.seal().geometry();
+  const double A = g.center_distance, ratio = g.ratio(), L = c.length(), tau = c.wrap_angle();
+  const Profile* prof[2] = {&c.seal().male(), &c.seal().female()};
+  const double Rmo = prof[0]->max_radius(), Rfo = prof[1]->max_radius();
+  const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
+  const double period = 2 * kPi / g.male_lobes;
+  auto column_psi = [&](int o, double th, double rho, double tm) {
+    const Profile& p = *prof[o];
+    const ChamberSide& s = c.side(o);
+    const int n = p.size(), N = p.lobes();
+    double red;
+    int i = p.locate(th, &red);
+    int cp = static_cast<int>(std::lround((th - red) / p.pitch()));
+    const double tnext = i + 1 < n ? p.theta()[i + 1] : p.theta()[0] + p.pitch();
+    if (tnext - red < red - p.theta()[i]) {
+      if (++i == n) i = 0, ++cp;
+    }
+    cp = ((cp % N) + N) % N;
+    const double sig = s.sigma[i] + cp * s.shift, smin = s.sigma_min[i] + cp * s.shift;
+    const double k = s.sealed[i] ? std::floor((rho - sig) / s.period)
+                                 : std::floor((tm - sig - 0.5 * tau) / s.period);
+    return tm - smin - k * s.period + s.offset;
+  };
+  LoadTable out;
+  out.angle.resize(n_angles);
+  out.male = LoadMatrix::Zero(n_angles, 6);
+  out.female = LoadMatrix::Zero(n_angles, 6);
+  for (int side = 0; side < 2; ++side) {
+    const Profile& p = *prof[side];
+    const ChamberSide& s = c.side(side);
+    const auto dr = p.dradius();
+    const double dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
+    const double dz = L / nz;
+    for (int ia = 0; ia < n_angles; ++ia) {
+      const double tm = period * ia / (n_angles - 1);
+      out.angle[ia] = tm;
+      double a[6] = {0, 0, 0, 0, 0, 0};
+      for (int j = 0; j < p.lobes(); ++j)
+        for (int i = 0; i < p.size(); ++i) {
+          const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+          const double th = p.theta()[i] + j * p.pitch();
+          const double sig = s.sigma[i] + j * s.shift, smin = s.sigma_min[i] + j * s.shift;
+          const double half = R > dc ? std::acos(dc / R) : -1.0;
+          for (int kz = 0; kz < nz; ++kz) {
+            const double z = -L + (kz + 0.5) * dz, rho = tm + z * tau / L;
+            const double gam = th + s.rate * rho, sn = std::sin(gam), cs = std::cos(gam);
+            const double k = s.sealed[i] ? std::floor((rho - sig) / s.period)
+                                         : std::floor((tm - sig - 0.5 * tau) / s.period);
+            double psi = tm - smin - k * s.period + s.offset;
+            const double phi = std::remainder(gam - cdir, 2 * kPi);
+            if (std::abs(phi) < half) {
+              psi = side == 0
+                        ? column_psi(1, std::atan2(R * sn, R * cs - A) + ratio * rho, rho, tm)
+                        : column_psi(0, std::atan2(R * sn, A + R * cs) - rho, rho, tm);
+            }
+            const double wk = w * dz * c.pressure_at(psi);
+            a[0] += -wk * (Rp * sn + R * cs);
+            a[1] += -wk * (R * sn - Rp * cs);
+            a[2] += -wk * s.kappa * R * Rp;
+            a[3] += -wk * (s.kappa * R * R * Rp * sn - z * (R * sn - Rp * cs));
+            a[4] += -wk * (z * (Rp * sn + R * cs) - s.kappa * R * R * Rp * cs);
+            a[5] += wk * R * Rp;
+          }
+        }
+      for (int k = 0; k < 6; ++k) (side == 0 ? out.male : out.female)(ia, k) = a[k];
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("loads against a brute-force midpoint rule with pointwise chamber labels") {
+  // Oracle: a second method from the definitions.  Every helical line is sampled at nz
+  // midpoints, each carrying the pressure of its own chamber or, beyond the cusp chord, of the
+  // other rotor's column there (found per point, per angle).  Its error is O(1/nz) (label
+  // changes fall between samples), so it must converge onto loads(): the difference shrinks
+  // about 4x from nz = 500 to 2000 and ends small.  Both partition rules (the end-plane rule
+  // makes the other rotor's unsealed columns change chamber with the angle itself).
+  for (const bool interpolate : {true, false}) {
+    const double A = 0.036;
+    const auto g = generate_symmetric_circular(6, 7, A, -1.0, 60);
+    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
+                       3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
+                       0.5 * kPi / 180, interpolate, false);
+    const auto ld = c.loads(4);
+    const double scale = std::max(ld.male.cwiseAbs().maxCoeff(), ld.female.cwiseAbs().maxCoeff());
+    double err[2];
+    const int nzs[2] = {500, 2000};
+    for (int t = 0; t < 2; ++t) {
+      const auto bf = brute_force_loads(c, 4, nzs[t]);
+      err[t] = std::max((bf.male - ld.male).cwiseAbs().maxCoeff(),
+                        (bf.female - ld.female).cwiseAbs().maxCoeff()) / scale;
+    }
+    CAPTURE(interpolate);
+    CAPTURE(err[0]);
+    CAPTURE(err[1]);
+    MESSAGE("brute force vs loads(): " << err[0] << " (nz 500), " << err[1] << " (nz 2000)");
+    CHECK(err[1] < 0.5 * err[0]);
+    CHECK(err[1] < 2e-4);
+  }
+}

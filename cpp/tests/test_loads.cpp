@@ -13,6 +13,19 @@
 
 using namespace screwdyn;
 
+namespace {
+// The paper-like compressor (L = 96 mm, wrap 3.7385 rad, ports at 427 and 488 deg, 310 ->
+// 1048 kPa, n = 1.4) on generated symmetric-circular rotors at centre distance 36 mm.
+Compressor paper_like(int nm, int nf, int points, bool interpolate = true,
+                      bool line_of_centres = false) {
+  const double A = 0.036;
+  const auto g = generate_symmetric_circular(nm, nf, A, -1.0, points);
+  return Compressor(SealLine::from_meshing(g.male, g.female, MeshGeometry{nm, nf, A}), 0.096,
+                    3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
+                    0.5 * kPi / 180, interpolate, line_of_centres);
+}
+}  // namespace
+
 TEST_CASE("uniform pressure on a closed helical surface: no lateral force, no torque") {
   // Oracle: the integrands of Fx, Fy, Mz are theta-derivatives of periodic functions.
   const int n = 300, N = 6;
@@ -32,11 +45,7 @@ TEST_CASE("uniform pressure on a closed helical surface: no lateral force, no to
 
 TEST_CASE("paper-like case: periodic loads, Mz = -Fz/kappa, statics of the reactions") {
   // Oracles: symmetry (period 2pi/Nm), the eq (9)/(12) identity, static equilibrium.
-  const double A = 0.036;
-  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 300);
-  const MeshGeometry mg{6, 7, A};
-  const Compressor c(SealLine::from_meshing(g.male, g.female, mg), 0.096, 3.7385,
-                     427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+  const Compressor c = paper_like(6, 7, 300);
   const auto ld = c.loads(13);
   const double k = 3.7385 / 0.096;
   for (int c6 = 0; c6 < 6; ++c6) {
@@ -66,11 +75,8 @@ TEST_CASE("energy balance: gas-torque work equals the indicated p-V work (4/5 an
   // partitions (docs/loads.md, "Energy balance").  The old own-line rule gave 1.29 (4/5) and
   // 1.31 (6/7) at these 300 points/lobe.
   for (const auto lobes : {std::pair<int, int>{4, 5}, std::pair<int, int>{6, 7}}) {
-    const double A = 0.036;
     const int nm = lobes.first, nf = lobes.second;
-    const auto g = generate_symmetric_circular(nm, nf, A, -1.0, 300);
-    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{nm, nf, A}), 0.096,
-                       3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+    const Compressor c = paper_like(nm, nf, 300);
     const auto ld = c.loads(181);
     const double ratio = double(nm) / nf;
     double w = 0.0;
@@ -87,11 +93,7 @@ TEST_CASE("energy balance: gas-torque work equals the indicated p-V work (4/5 an
 TEST_CASE("energy balance with the line-of-centres split: within 1 %") {
   // Oracle: energy conservation; with the fixed partition (plane of the axes) no partition
   // between chambers does work, leaving the volume's hidden-gas approximation (0.4 %).
-  const double A = 0.036;
-  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 300);
-  const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
-                     3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
-                     0.5 * kPi / 180, true, true);
+  const Compressor c = paper_like(6, 7, 300, true, true);
   const auto ld = c.loads(181);
   double w = 0.0;
   for (int i = 0; i + 1 < 181; ++i) {
@@ -115,11 +117,7 @@ TEST_CASE("grouped load sums equal the line-by-line evaluation") {
   };
   for (const Case cs : {Case{6, 7, true, false}, Case{4, 5, true, false}, Case{5, 6, true, true},
                         Case{6, 7, false, false}}) {
-    const double A = 0.036;
-    const auto g = generate_symmetric_circular(cs.nm, cs.nf, A, -1.0, 240);
-    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{cs.nm, cs.nf, A}),
-                       0.096, 3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
-                       0.5 * kPi / 180, cs.interpolate, cs.line_of_centres);
+    const Compressor c = paper_like(cs.nm, cs.nf, 240, cs.interpolate, cs.line_of_centres);
     for (const int na : {181, 97}) {
       const auto a = c.loads(na);
       const auto b = c.loads(na, Derivative::Central, 0, true);
@@ -137,10 +135,7 @@ TEST_CASE("chamber boundaries beyond the cusp chord: converged in the search ste
   // Oracle: self-convergence.  The other rotor's chamber label along a line beyond the chord
   // is searched on nodes node_step apart (then bisected to round-off); a 4x finer search
   // changes the loads by far less than their discretisation error (~1e-3, docs/loads.md).
-  const double A = 0.036;
-  const auto g = generate_symmetric_circular(6, 7, A, -1.0, 400);
-  const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
-                     3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4);
+  const Compressor c = paper_like(6, 7, 400);
   const auto a = c.loads(61);
   const auto b = c.loads(61, Derivative::Central, 0, false, 0.0025);
   const double scale = a.male.cwiseAbs().maxCoeff();
@@ -234,11 +229,7 @@ TEST_CASE("loads against a brute-force midpoint rule with pointwise chamber labe
   // about 4x from nz = 500 to 2000 and ends small.  Both partition rules (the end-plane rule
   // makes the other rotor's unsealed columns change chamber with the angle itself).
   for (const bool interpolate : {true, false}) {
-    const double A = 0.036;
-    const auto g = generate_symmetric_circular(6, 7, A, -1.0, 60);
-    const Compressor c(SealLine::from_meshing(g.male, g.female, MeshGeometry{6, 7, A}), 0.096,
-                       3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
-                       0.5 * kPi / 180, interpolate, false);
+    const Compressor c = paper_like(6, 7, 60, interpolate);
     const auto ld = c.loads(4);
     const double scale = std::max(ld.male.cwiseAbs().maxCoeff(), ld.female.cwiseAbs().maxCoeff());
     double err[2];

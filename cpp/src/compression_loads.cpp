@@ -27,6 +27,838 @@ using detail::add_segment;
 using detail::add_segment_trap;
 using detail::end_terms;
 
+namespace {
+
+// Chamber pressure p(psi) for O(1) look-up: a uniform table over (suction_close,
+// discharge_open), suction pressure before it and discharge pressure from it on.
+class PressureTable {
+ public:
+  explicit PressureTable(const Compressor& c)
+      : spc_(c.suction_close()),
+        dpo_(c.discharge_open()),
+        ps_(c.p_suction()),
+        pd_(c.p_discharge()),
+        np_(4 * static_cast<int>(c.cycle_angle().size())),
+        tab_(np_ + 1) {
+    const double hp = (dpo_ - spc_) / np_;
+    ihp_ = 1.0 / hp;
+    for (int k = 0; k <= np_; ++k) tab_[k] = c.pressure_at(spc_ + k * hp);
+    tab_[np_] = c.pressure_before_discharge();
+  }
+  double operator()(double psi) const {
+    if (!(psi > spc_)) return ps_;
+    if (psi >= dpo_) return pd_;
+    const double r = (psi - spc_) * ihp_;
+    const int j = std::min(np_ - 1, static_cast<int>(r));
+    return tab_[j] + (r - j) * (tab_[j + 1] - tab_[j]);
+  }
+
+ private:
+  double spc_, dpo_, ps_, pd_;
+  int np_;
+  std::vector<double> tab_;
+  double ihp_ = 0.0;
+};
+
+// Chamber label of the gas column that owns a point in the other rotor's half of the
+// housing.  The volume gives the gas between the rotors to the male columns on the male side
+// of the cusp chord and to the female columns on the female side; a rotor surface beyond
+// the chord (male lobe tips on the female side, female lands on the male side) has a column
+// of zero length and is wetted by the other rotor's column, so it carries that column's
+// chamber pressure (its own point label would be another chamber: the two rotors' labels
+// change by different periods, 2pi and 2pi N_f/N_m, across the mesh).  Without this the gas
+// torques do not match the p-V work (docs/loads.md, "Energy balance").
+// Along a line, the point of rotor `side` in the slice of phase rho = tm + z tau/L sits at
+// the fixed polar angle theta + rate rho, so the other rotor's label minus tm is a function
+// G(rho) of the line alone (for columns split at a seal angle; an unsealed column's label
+// depends on tm itself, see `run` below).  The pieces of constant label beyond the chord are
+// found once per line (nodes every node_step rad of rho, each change located by bisection to
+// round-off) and reused at every male angle.  Copies of a point pass the same places one male
+// pitch apart (theta + j pitch + rate rho = theta + rate (rho + j D), D = pitch/rate =
+// +-2pi/N_m), so copy 0 is searched over the union of the copies' ranges and the others take
+// its pieces shifted by j D, with their own labels evaluated inside each piece.
+struct ChordPiece {
+  double r1, r2, G, s1, c1, s2, c2;
+  // Unsealed columns of the other rotor (run >= 0): label -smo - k P_o + offset_o with
+  // k = floor((tm - sigma(rho)) / P_o); sigma (the columns' seal angle + tau/2) is sampled
+  // at run_rho/run_sig[run, run + nrun) for copy 0; this copy has rho = rho_0 + rsh and
+  // sigma = sigma_0 + ssh.
+  double smo = 0.0, rsh = 0.0, ssh = 0.0;
+  int run = -1, nrun = 0;
+  bool mono = true;
+};
+
+struct ChordPieces {
+  std::vector<std::vector<ChordPiece>> lines;  // per line q = copy * points + point
+  std::vector<double> rho, sigma;              // samples along the run pieces (copy 0)
+};
+
+// Per-rotor tables shared by the stages.
+struct SideTables {
+  SideTables(const Compressor& c, int side, Derivative d, int n_angles);
+  int side, n_angles;
+  const Profile& p;       // this rotor
+  const ChamberSide& s;
+  const Profile& op;      // the other rotor
+  const ChamberSide& os;
+  std::vector<double> dr;  // dR/dtheta
+  int n, N;                // points per lobe, lobes
+  size_t tot;              // lines: N * n
+  double P, kap, rate, Po, iPo, L, tau, period, A, ratio, dc, cdir;
+  // per line: sin/cos of the section angle at z = 0 for male angle 0, seal angle, groove
+  // birth angle; per point: sin/cos of the seal crossing (fixed frame, any copy)
+  std::vector<double> s0, c0, sx, cx, sg, smn;
+  double sL, cL, ik, ik2, iP, Lt;
+  std::vector<double> tmv, stv, ctv;  // male angles, sin and cos of rate * angle
+  // A line's chamber index at male angle tm: the largest k with sig + k P <= tm.
+  double own_k(double sig, double tm) const {
+    double k = std::floor((tm - sig) * iP);
+    if (sig + k * P > tm) k -= 1;
+    if (sig + (k + 1) * P <= tm) k += 1;
+    return k;
+  }
+};
+
+SideTables::SideTables(const Compressor& c, int side_, Derivative d, int n_angles_)
+    : side(side_),
+      n_angles(n_angles_),
+      p(side_ == 0 ? c.seal().male() : c.seal().female()),
+      s(c.side(side_)),
+      op(side_ == 0 ? c.seal().female() : c.seal().male()),
+      os(c.side(1 - side_)),
+      dr(p.dradius(d)),
+      n(p.size()),
+      N(s.lobes),
+      tot(static_cast<size_t>(N) * n),
+      P(s.period),
+      kap(s.kappa),
+      rate(s.rate),
+      Po(os.period),
+      iPo(1.0 / os.period),
+      L(c.length()),
+      tau(c.wrap_angle()) {
+  const auto& g = c.seal().geometry();
+  period = 2 * kPi / g.male_lobes;
+  A = g.center_distance, ratio = g.ratio();
+  const double Rmo = c.seal().male().max_radius(), Rfo = c.seal().female().max_radius();
+  const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
+  // distance from the own centre to the cusp chord, and the direction of the other centre
+  dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
+  s0.resize(tot), c0.resize(tot), sx.resize(n), cx.resize(n), sg.resize(tot), smn.resize(tot);
+  for (int i = 0; i < n; ++i) {
+    const double a = p.theta()[i] + rate * s.sigma[i];
+    sx[i] = std::sin(a), cx[i] = std::cos(a);
+  }
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < n; ++i) {
+      const size_t q = static_cast<size_t>(j) * n + i;
+      const double th = p.theta()[i] + j * p.pitch();
+      s0[q] = std::sin(th), c0[q] = std::cos(th);
+      sg[q] = s.sigma[i] + j * s.shift;
+      smn[q] = s.sigma_min[i] + j * s.shift;
+    }
+  sL = std::sin(-kap * L), cL = std::cos(-kap * L);
+  ik = 1.0 / kap, ik2 = ik * ik, iP = 1.0 / P, Lt = L / tau;
+  tmv.resize(n_angles), stv.resize(n_angles), ctv.resize(n_angles);
+  for (int ia = 0; ia < n_angles; ++ia) {
+    tmv[ia] = period * ia / (n_angles - 1);
+    stv[ia] = std::sin(rate * tmv[ia]), ctv[ia] = std::cos(rate * tmv[ia]);
+  }
+}
+
+// Stage 1: pieces of the other rotor's label beyond the chord, per line (see ChordPiece).
+ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
+  const int side = t.side;
+  const Profile& p = t.p;
+  const Profile& op = t.op;
+  const ChamberSide& os = t.os;
+  const int n = t.n, N = t.N;
+  const size_t tot = t.tot;
+  const double rate = t.rate, Po = t.Po, iPo = t.iPo;
+  const double tau = t.tau, period = t.period, A = t.A, ratio = t.ratio;
+  const double dc = t.dc, cdir = t.cdir;
+  ChordPieces out;
+  auto& lp = out.lines;
+  lp.resize(tot);
+  auto& run_rho = out.rho;
+  auto& run_sig = out.sigma;
+  const double D = (side == 0 ? 1.0 : -1.0) * period;  // copy shift in rho
+  const double dlo = -tau - 1e-9, dhi = period + 1e-9;
+  // The other rotor's column at a point of the slice of phase rho, with an O(1) bucketed
+  // locate of the nearest table point.
+  const int on = op.size(), oN = op.lobes();
+  const double oth0 = op.theta()[0], opitch = op.pitch(), iopitch = 1.0 / opitch;
+  const int nbk = 4 * on;
+  std::vector<int> bidx(nbk + 1);
+  for (int b = 0, i = 0; b <= nbk; ++b) {
+    const double x = opitch * b / nbk;
+    while (i + 1 < on && op.theta()[i + 1] - oth0 <= x) ++i;
+    bidx[b] = i;
+  }
+  struct Col {
+    bool sealed;
+    double G, smo, sig;  // G: label minus tm (sealed); sig: seal angle + tau/2 (unsealed)
+  };
+  auto column = [&](double sq, double cq, double R, double rho) {
+    const double th = side == 0 ? std::atan2(R * sq, R * cq - A) + ratio * rho
+                                : std::atan2(R * sq, A + R * cq) - rho;
+    double a = th - oth0;
+    double cyc = std::floor(a * iopitch);
+    a -= cyc * opitch;
+    if (a < 0) a += opitch, cyc -= 1;
+    if (a >= opitch) a -= opitch, cyc += 1;
+    int i = bidx[std::min(nbk, static_cast<int>(a * nbk * iopitch))];
+    while (i + 1 < on && op.theta()[i + 1] - oth0 <= a) ++i;
+    const double tnext = (i + 1 < on ? op.theta()[i + 1] : oth0 + opitch) - oth0;
+    if (tnext - a < a - (op.theta()[i] - oth0)) {
+      if (++i == on) i = 0, cyc += 1;
+    }
+    int c = static_cast<int>(std::fmod(cyc, static_cast<double>(oN)));
+    if (c < 0) c += oN;
+    const double sgo = os.sigma[i] + c * os.shift, smo = os.sigma_min[i] + c * os.shift;
+    if (!os.sealed[i]) return Col{false, 0.0, smo, sgo + 0.5 * tau};
+    return Col{true, -smo - std::floor((rho - sgo) * iPo) * Po + os.offset, smo, 0.0};
+  };
+  // search key: the label for sealed columns, one key per groove for unsealed ones
+  constexpr double kRunKey = 1e4;
+  auto key_sc = [&](double sq, double cq, double R, double rho) {
+    const Col c = column(sq, cq, R, rho);
+    return c.sealed ? c.G : kRunKey + c.smo;
+  };
+  auto key = [&](double th_line, double R, double rho) {
+    const double gq = th_line + rate * rho;
+    return key_sc(std::sin(gq), std::cos(gq), R, rho);
+  };
+  auto same = [](double x, double y) { return std::abs(x - y) < 1e-9; };
+  // pieces of the line at table angle th_line (copy included) over rho in [lo, hi]
+  auto search = [&](double th_line, double R, double half, double lo, double hi,
+                    std::vector<ChordPiece>& outp) {
+    const double fa = th_line + rate * lo - cdir, fb = th_line + rate * hi - cdir;
+    const double flo = std::min(fa, fb), fhi = std::max(fa, fb);
+    for (double nw = std::ceil((flo - half) / (2 * kPi)); nw * 2 * kPi - half < fhi; nw += 1) {
+      const double f1 = std::max(flo, nw * 2 * kPi - half);
+      const double f2 = std::min(fhi, nw * 2 * kPi + half);
+      if (!(f2 > f1)) continue;
+      double ra = (f1 - th_line + cdir) / rate, rb = (f2 - th_line + cdir) / rate;
+      if (ra > rb) std::swap(ra, rb);
+      ra = std::max(ra, lo), rb = std::min(rb, hi);
+      if (!(rb > ra)) continue;
+      const int nn = std::max(1, static_cast<int>(std::ceil((rb - ra) / node_step)));
+      double left = ra, gl = key(th_line, R, ra);
+      auto push = [&](double x1, double x2, double g) {
+        if (!(x2 > x1)) return;
+        if (!outp.empty() && outp.back().r2 == x1 && same(outp.back().G, g)) {
+          outp.back().r2 = x2;
+        } else {
+          outp.push_back(ChordPiece{x1, x2, g, 0, 0, 0, 0});
+        }
+      };
+      double xl = ra;
+      // node angles by rotation (|error| ~ nn * 1e-16 rad: it only places the nodes)
+      const double dg = rate * (rb - ra) / nn, sdg = std::sin(dg), cdg = std::cos(dg);
+      double sn = std::sin(th_line + rate * ra), cn = std::cos(th_line + rate * ra);
+      for (int kk = 1; kk <= nn; ++kk) {
+        const double xr = kk == nn ? rb : ra + (rb - ra) * kk / nn;
+        const double sn1 = sn * cdg + cn * sdg;
+        cn = cn * cdg - sn * sdg, sn = sn1;
+        const double gr = kk == nn ? key(th_line, R, xr) : key_sc(sn, cn, R, xr);
+        while (!same(gr, gl)) {
+          double u = xl, v = xr;  // key(u) == gl, key(v) != gl
+          for (int it = 0; it < 60 && v - u > 1e-12 * (1.0 + std::abs(u)); ++it) {
+            const double mid = 0.5 * (u + v);
+            if (same(key(th_line, R, mid), gl)) u = mid; else v = mid;
+          }
+          const double xc = 0.5 * (u + v);
+          push(left, xc, gl);
+          left = xc, xl = v, gl = key(th_line, R, v);
+        }
+        xl = xr;
+      }
+      push(left, rb, gl);
+    }
+  };
+  // seal angles of the unsealed columns along a run piece: cell-centred samples every
+  // node_step / 8 (nearest table point, as the label), linear in between
+  const double hs = node_step / 8;
+  std::vector<ChordPiece> base;
+  std::vector<double> base_smo;
+  for (int i = 0; i < n; ++i) {
+    const double R = p.radius()[i];
+    if (!(R > dc)) continue;
+    const double half = std::acos(dc / R), th = p.theta()[i];
+    base.clear(), base_smo.clear();
+    search(th, R, half, dlo + std::min(0.0, (N - 1) * D), dhi + std::max(0.0, (N - 1) * D),
+           base);
+    for (ChordPiece& b : base) {
+      base_smo.push_back(b.G - kRunKey);
+      if (!(b.G > 0.5 * kRunKey)) continue;
+      const int ns = std::max(2, static_cast<int>(std::ceil((b.r2 - b.r1) / hs)));
+      b.run = static_cast<int>(run_rho.size()), b.nrun = ns;
+      int up = 0, down = 0, valid = 0;
+      for (int k = 0; k < ns; ++k) {
+        const double x = b.r1 + (b.r2 - b.r1) * (k + 0.5) / ns, gq = th + rate * x;
+        const Col c = column(std::sin(gq), std::cos(gq), R, x);
+        run_rho.push_back(x);
+        // a sealed column between two nodes (a flip the search stepped over): take the
+        // neighbouring unsealed sample's value
+        run_sig.push_back(c.sealed ? std::nan("") : c.sig);
+        valid += !c.sealed;
+      }
+      double* sv = &run_sig[b.run];
+      if (valid == 0) {
+        for (int k = 0; k < ns; ++k) sv[k] = 0.0;  // cannot happen: the key says unsealed
+      } else {
+        for (int k = 1; k < ns; ++k)
+          if (std::isnan(sv[k])) sv[k] = sv[k - 1];
+        for (int k = ns - 2; k >= 0; --k)
+          if (std::isnan(sv[k])) sv[k] = sv[k + 1];
+      }
+      for (int k = 1; k < ns; ++k) up += sv[k] > sv[k - 1], down += sv[k] < sv[k - 1];
+      b.mono = up == 0 || down == 0;
+    }
+    for (int j = 0; j < N; ++j) {
+      auto& dst = lp[static_cast<size_t>(j) * n + i];
+      const double thj = th + j * p.pitch();
+      for (size_t ib = 0; ib < base.size(); ++ib) {
+        const ChordPiece& b = base[ib];
+        const double r1 = std::max(dlo, b.r1 - j * D), r2 = std::min(dhi, b.r2 - j * D);
+        if (!(r2 > r1)) continue;
+        // this copy's column inside the piece (the positions are exact images)
+        const double xm = 0.5 * (r1 + r2), gm = thj + rate * xm;
+        const Col c = column(std::sin(gm), std::cos(gm), R, xm);
+        ChordPiece pc{r1, r2, c.sealed ? c.G : 0.0, std::sin(thj + rate * r1),
+                      std::cos(thj + rate * r1), std::sin(thj + rate * r2),
+                      std::cos(thj + rate * r2)};
+        if (b.run >= 0 && !c.sealed) {
+          pc.run = b.run, pc.nrun = b.nrun, pc.mono = b.mono;
+          pc.smo = c.smo, pc.rsh = -j * D, pc.ssh = c.smo - base_smo[ib];
+        }
+        dst.push_back(pc);
+      }
+    }
+  }
+  return out;
+}
+
+// Adds the part [v1, v2] of the run piece c of line q at male angle tm, with the line's own
+// pressure pown: cut where an unsealed column's chamber changes (sigma linear between the
+// samples).
+void add_run_part(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
+                  double* a, double tm, size_t q, const ChordPiece& c, double v1, double s1,
+                  double c1, double v2, double s2, double c2, double pown) {
+  const Profile& p = t.p;
+  const ChamberSide& s = t.s;
+  const ChamberSide& os = t.os;
+  const auto& dr = t.dr;
+  const int n = t.n;
+  const double kap = t.kap, rate = t.rate, Po = t.Po, iPo = t.iPo;
+  const double Lt = t.Lt;
+  if (!(v2 > v1)) return;
+  const double* rr = &cp.rho[c.run];
+  const double* ss = &cp.sigma[c.run];
+  const int ns = c.nrun;
+  const size_t i = q % n;
+  const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+  const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
+  auto first_after = [&](double v) {  // first sample index with rho > v
+    return static_cast<int>(std::upper_bound(rr, rr + ns, v - c.rsh) - rr);
+  };
+  auto sigma_at = [&](double v) {
+    const int j = first_after(v);
+    if (j == 0) return ss[0] + c.ssh;
+    if (j == ns) return ss[ns - 1] + c.ssh;
+    const double t = (v - c.rsh - rr[j - 1]) / (rr[j] - rr[j - 1]);
+    return ss[j - 1] + t * (ss[j] - ss[j - 1]) + c.ssh;
+  };
+  auto kof = [&](double sgv) { return std::floor((tm - sgv) * iPo); };
+  auto add = [&](double x1, double sx1, double cx1, double x2, double sx2, double cx2,
+                 double k) {
+    if (!(x2 > x1)) return;
+    const double poth = pressure(tm - c.smo - k * Po + os.offset);
+    if (poth == pown) return;
+    add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((x1 - tm) * Lt, sx1, cx1, kap),
+                end_terms((x2 - tm) * Lt, sx2, cx2, kap));
+  };
+  double sgs = sigma_at(v1), kc = kof(sgs);
+  if (c.mono && kof(sigma_at(v2)) == kc) {
+    add(v1, s1, c1, v2, s2, c2, kc);
+    return;
+  }
+  double x = v1, sxx = s1, cxx = c1, xs = v1;
+  for (int j = first_after(v1);; ++j) {
+    const bool last = !(j < ns && rr[j] + c.rsh < v2);
+    const double xr = last ? v2 : rr[j] + c.rsh;
+    const double sgr = last ? sigma_at(v2) : ss[j] + c.ssh, kr = kof(sgr);
+    for (int guard = 0; kr != kc && guard < 64; ++guard) {  // |kr - kc| <= span / P_o + 1
+      const double kn = kr > kc ? kc + 1 : kc - 1;
+      const double lev = tm - std::max(kc, kn) * Po;  // floor switches where sigma = lev
+      const double t = sgr != sgs ? std::clamp((lev - sgs) / (sgr - sgs), 0.0, 1.0) : 0.0;
+      const double xb = std::clamp(xs + t * (xr - xs), x, v2);
+      const double gb = thq + rate * xb, sb = std::sin(gb), cb = std::cos(gb);
+      add(x, sxx, cxx, xb, sb, cb, kc);
+      x = xb, sxx = sb, cxx = cb, kc = kn;
+    }
+    if (last) break;
+    xs = xr, sgs = sgr;
+  }
+  add(x, sxx, cxx, v2, s2, c2, kc);
+}
+
+// Stage 2: grouped evaluation of the exact helix integrals (m = 0).  Per line and angle the
+// loads are pn X + po Y, with X and Y linear in (cos rate tm, sin rate tm, 1, z*) and per-line
+// coefficients; pn and po depend only on the groove (its birth angle smn) and the chamber
+// index k, and (k, crossing) is decided by thresholds on the line's seal angle.  So per
+// groove the lines sorted by seal angle give, for every angle, a few contiguous ranges
+// of equal (k, crossing), summed by prefix sums.  Identical to the per-line loop below
+// to round-off (cpp/tests/test_loads.cpp checks both).
+void add_grouped_helix(const SideTables& t, const PressureTable& pressure,
+                       std::vector<double>& acc) {
+  const int n_angles = t.n_angles;
+  const Profile& p = t.p;
+  const ChamberSide& s = t.s;
+  const auto& dr = t.dr;
+  const int n = t.n, N = t.N;
+  const size_t tot = t.tot;
+  const double P = t.P, kap = t.kap;
+  const double L = t.L, tau = t.tau;
+  const auto &s0 = t.s0, &c0 = t.c0, &sx = t.sx, &cx = t.cx, &sg = t.sg, &smn = t.smn;
+  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
+  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+  constexpr int kW = 78;  // 6 outputs x (cross pn: a b c d dsig, cross po: 5, plain pn: a b c)
+  struct Group {
+    std::vector<double> sig;  // sorted effective seal angle
+    std::vector<double> pre;  // prefix sums, (count + 1) x kW
+    bool sealed = true;
+    double smin = 0.0;
+  };
+  std::vector<Group> groups;
+  std::vector<std::pair<double, size_t>> order;
+  for (int pass = 0; pass < 2 * (N + 1); ++pass) {
+    const int key = pass / 2 - 1;  // j - c in [-1, N - 1]
+    const bool want_sealed = pass % 2 == 0;
+    order.clear();
+    for (size_t q = 0; q < tot; ++q) {
+      const int i = static_cast<int>(q % n), j = static_cast<int>(q / n);
+      const int c = i < s.tip ? 1 : 0;
+      if (j - c != key || (s.sealed[i] != 0) != want_sealed) continue;
+      order.emplace_back(sg[q] + (want_sealed ? 0.0 : 0.5 * tau), q);
+    }
+    if (order.empty()) continue;
+    std::sort(order.begin(), order.end());
+    Group gr;
+    gr.sealed = want_sealed;
+    gr.smin = smn[order[0].second];
+    gr.sig.resize(order.size());
+    gr.pre.assign((order.size() + 1) * kW, 0.0);
+    for (size_t r = 0; r < order.size(); ++r) {
+      const size_t q = order[r].second, i = q % n;
+      const double sgq = order[r].first;
+      gr.sig[r] = sgq;
+      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+      const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                   b5 = w * R * Rp;
+      const double S0 = s0[q], C0 = c0[q];
+      const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+      // term vectors over (cos, sin, 1, z*)
+      using T4 = std::array<double, 4>;
+      const T4 e0s{-C0 * ik, S0 * ik, 0, 0}, e0c{S0 * ik, C0 * ik, 0, 0},
+          e0zs{S0 * ik2, C0 * ik2, 0, 0}, e0zc{C0 * ik2, -S0 * ik2, 0, 0};
+      const T4 els{-CL * ik, SL * ik, 0, 0}, elc{SL * ik, CL * ik, 0, 0},
+          elzs{L * CL * ik + SL * ik2, -L * SL * ik + CL * ik2, 0, 0},
+          elzc{-L * SL * ik + CL * ik2, -L * CL * ik - SL * ik2, 0, 0};
+      const T4 ezs{0, 0, -cx[i] * ik, 0}, ezc{0, 0, sx[i] * ik, 0},
+          ezzs{0, 0, sx[i] * ik2, -cx[i] * ik}, ezzc{0, 0, cx[i] * ik2, sx[i] * ik},
+          ez0{0, 0, 0, 1};
+      auto sub = [](const T4& x, const T4& y) {
+        return T4{x[0] - y[0], x[1] - y[1], x[2] - y[2], x[3] - y[3]};
+      };
+      // outputs from the five integrals (S1, C1, Zs, Zc, Z0)
+      auto outputs = [&](const T4& S1, const T4& C1, const T4& Zs, const T4& Zc,
+                         const T4& Z0, double* dst, int width) {
+        for (int t = 0; t < 4; ++t) {
+          const double o[6] = {-(b1 * S1[t] + b2 * C1[t]), -(b2 * S1[t] - b1 * C1[t]),
+                               -b3 * Z0[t], -(b4 * S1[t] - b2 * Zs[t] + b1 * Zc[t]),
+                               -(b1 * Zs[t] + b2 * Zc[t] - b4 * C1[t]), b5 * Z0[t]};
+          for (int c = 0; c < 6; ++c) {
+            if (t < 3) dst[c * width + t] = o[c];
+            else if (width == 5) dst[c * width + 3] = o[c], dst[c * width + 4] = o[c] * sgq;
+          }
+        }
+      };
+      double row[kW];
+      const T4 zL{0, 0, L, 0};
+      outputs(sub(e0s, ezs), sub(e0c, ezc), sub(e0zs, ezzs), sub(e0zc, ezzc),
+              T4{0, 0, 0, -1}, row, 5);
+      outputs(sub(ezs, els), sub(ezc, elc), sub(ezzs, elzs), sub(ezzc, elzc),
+              T4{0, 0, L, 1}, row + 30, 5);
+      outputs(sub(e0s, els), sub(e0c, elc), sub(e0zs, elzs), sub(e0zc, elzc), zL, row + 60,
+              3);
+      (void)ez0;
+      const double* prev = &gr.pre[r * kW];
+      double* cur = &gr.pre[(r + 1) * kW];
+      for (int c = 0; c < kW; ++c) cur[c] = prev[c] + row[c];
+    }
+    groups.push_back(std::move(gr));
+  }
+  for (int ia = 0; ia < n_angles; ++ia) {
+    const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
+    double* a = &acc[6 * ia];
+    for (const Group& gr : groups) {
+      const auto& sv = gr.sig;
+      const double smax = sv.back(), smin_s = sv.front();
+      auto range_sum = [&](size_t lo, size_t hi, double pres, int off, int width, double kP) {
+        if (!(hi > lo) || pres == 0.0) return;
+        const double* A = &gr.pre[hi * kW + off];
+        const double* B = &gr.pre[lo * kW + off];
+        for (int c = 0; c < 6; ++c) {
+          const double* x = A + c * width;
+          const double* y = B + c * width;
+          double v = (x[0] - y[0]) * ct + (x[1] - y[1]) * st + (x[2] - y[2]);
+          if (width == 5) v += Lt * ((x[4] - y[4]) + (kP - tm) * (x[3] - y[3]));
+          a[c] += pres * v;
+        }
+      };
+      auto ub = [&](double x) {
+        return static_cast<size_t>(std::upper_bound(sv.begin(), sv.end(), x) - sv.begin());
+      };
+      auto lb = [&](double x) {
+        return static_cast<size_t>(std::lower_bound(sv.begin(), sv.end(), x) - sv.begin());
+      };
+      // k such that tm - (k + 1) P < sig <= tm - k P for some line of the group
+      const double k_lo = std::floor((tm - smax) * iP) - 1;
+      const double k_hi = std::floor((tm - smin_s) * iP) + 1;
+      for (double k = k_lo; k <= k_hi; k += 1) {
+        const double kP = k * P;
+        const double pn = pressure(tm - gr.smin - kP + s.offset);
+        // the same expression for the top of k + 1 and the bottom of k: a partition
+        const size_t i_top = ub(tm - k * P), i_bot = ub(tm - (k + 1) * P);
+        if (gr.sealed) {
+          const double po = pressure(tm - gr.smin - (k - 1) * P + s.offset);
+          const size_t i_cr = lb(tm - kP - tau);
+          range_sum(std::max(i_cr, i_bot), i_top, pn, 0, 5, kP);
+          range_sum(std::max(i_cr, i_bot), i_top, po, 30, 5, kP);
+          range_sum(i_bot, std::max(i_bot, std::min(i_cr, i_top)), pn, 60, 3, kP);
+        } else {
+          range_sum(i_bot, i_top, pn, 60, 3, kP);
+        }
+      }
+    }
+  }
+}
+
+// Stage 3: beyond the chord, grouped (m = 0).  Every piece of every line is further split where
+// the line's own label changes (rho = sig + k P: for a sealed line the own label, too, is a
+// function of rho alone; an unsealed line's label is constant along it and changes with tm),
+// then swept over the angles.
+void add_swept_chord(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
+                     std::vector<double>& acc) {
+  const int n_angles = t.n_angles;
+  const Profile& p = t.p;
+  const ChamberSide& s = t.s;
+  const auto& dr = t.dr;
+  const int n = t.n;
+  const size_t tot = t.tot;
+  const double P = t.P, kap = t.kap, rate = t.rate;
+  const double L = t.L, tau = t.tau, period = t.period;
+  const auto &s0 = t.s0, &c0 = t.c0, &sg = t.sg, &smn = t.smn;
+  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
+  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+  const auto& lp = cp.lines;
+  auto own_k = [&](double sig, double tm) { return t.own_k(sig, tm); };
+  auto run_part = [&](auto&&... args) { add_run_part(t, cp, pressure, args...); };
+  using T4 = std::array<double, 4>;  // over (cos rate tm, sin rate tm, 1, tm)
+  struct Sub {
+    double r1, r2, G, H, s1, c1, s2, c2;
+    size_t q;
+    const ChordPiece* piece;  // run pieces: label per angle (run_part)
+    bool own_unsealed;        // own label H(tm) from hsig (the end-plane rule)
+    double hsig;
+  };
+  std::vector<Sub> subs;
+  std::vector<double> labels;
+  for (size_t q = 0; q < tot; ++q) {
+    const int i = static_cast<int>(q % n);
+    const double sig = sg[q], sminq = smn[q];
+    const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
+    for (const ChordPiece& c : lp[q]) {
+      const ChordPiece* pc = c.run >= 0 ? &c : nullptr;
+      if (!s.sealed[i]) {  // own label constant along the line, changes with tm
+        subs.push_back(Sub{c.r1, c.r2, c.G, 0.0, c.s1, c.c1, c.s2, c.c2, q, pc, true,
+                           sig + 0.5 * tau});
+        continue;
+      }
+      // own chamber boundaries rho = sig + k P inside the piece
+      double k = std::floor((c.r1 - sig) * iP);
+      if (sig + k * P > c.r1) k -= 1;
+      double u = c.r1, su = c.s1, cu = c.c1;
+      while (true) {
+        const double b = sig + (k + 1) * P;
+        const double H = -sminq - k * P + s.offset;
+        if (b < c.r2) {
+          const double sb = std::sin(thq + rate * b), cb = std::cos(thq + rate * b);
+          if (b > u) subs.push_back(Sub{u, b, c.G, H, su, cu, sb, cb, q, pc, false, 0.0});
+          u = b, su = sb, cu = cb, k += 1;
+        } else {
+          subs.push_back(Sub{u, c.r2, c.G, H, su, cu, c.s2, c.c2, q, pc, false, 0.0});
+          break;
+        }
+      }
+    }
+  }
+  for (const Sub& x : subs) {
+    if (x.piece) continue;
+    labels.push_back(x.G);
+    if (!x.own_unsealed) {
+      labels.push_back(x.H);
+    } else {
+      for (double k = own_k(x.hsig, tmv.front()); k <= own_k(x.hsig, tmv.back()); k += 1)
+        labels.push_back(-smn[x.q] - k * P + s.offset);
+    }
+  }
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end(),
+                           [](double x, double y) { return std::abs(x - y) < 1e-10; }),
+               labels.end());
+  const int nL = static_cast<int>(labels.size());
+  auto label_index = [&](double v) {
+    return static_cast<int>(std::lower_bound(labels.begin(), labels.end(), v - 1e-10) -
+                            labels.begin());
+  };
+  const double hstep = period / (n_angles - 1);
+  // number of grid angles tm_ia = hstep ia <= x
+  auto count_le = [&](double x) {
+    const double f = std::floor(x / hstep) + 1;
+    return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(n_angles)));
+  };
+  // Run pieces: evaluated per angle (the unsealed column's chamber changes with tm).
+  for (const Sub& x : subs) {
+    if (!x.piece) continue;
+    const size_t q = x.q;
+    const double S0 = s0[q], C0 = c0[q];
+    const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+    for (int ia = count_le(x.r1), ie = count_le(x.r2 + tau); ia < ie; ++ia) {
+      const double tm = tmv[ia], ct = ctv[ia], st = stv[ia], t0 = tm - tau;
+      if (x.r2 <= t0 || x.r1 >= tm) continue;
+      double u1 = t0, s1 = SL * ct + CL * st, c1 = CL * ct - SL * st;
+      double u2 = tm, s2 = S0 * ct + C0 * st, c2 = C0 * ct - S0 * st;
+      if (x.r1 > t0) u1 = x.r1, s1 = x.s1, c1 = x.c1;
+      if (x.r2 < tm) u2 = x.r2, s2 = x.s2, c2 = x.c2;
+      const double H =
+          x.own_unsealed ? -smn[q] - own_k(x.hsig, tm) * P + s.offset : x.H;
+      run_part(&acc[6 * ia], tm, q, *x.piece, u1, s1, c1, u2, s2, c2, pressure(tm + H));
+    }
+  }
+  // Other pieces: swept over the angles.  A piece contributes (p(tm + G) - p(tm + H))
+  // times integrals linear in (cos rate tm, sin rate tm, 1, tm): clipped by the suction
+  // plane (rho = tm), whole, clipped by the discharge plane (rho = tm - tau) -- three
+  // index ranges of angles with fixed coefficients, added per label into difference arrays.
+  const int block = std::max(1, std::min(n_angles, (1 << 22) / std::max(1, 24 * nL)));
+  std::vector<double> diff;
+  for (int ib0 = 0; ib0 < n_angles && nL > 0; ib0 += block) {
+    const int ib1 = std::min(n_angles, ib0 + block), nb = ib1 - ib0;
+    diff.assign(static_cast<size_t>(nb + 1) * nL * 24, 0.0);
+    auto add_range = [&](int l0, int l1, int label, const double* co, double sign) {
+      double* d0 = &diff[(static_cast<size_t>(l0 - ib0) * nL + label) * 24];
+      double* d1 = &diff[(static_cast<size_t>(l1 - ib0) * nL + label) * 24];
+      for (int t = 0; t < 24; ++t) d0[t] += sign * co[t], d1[t] -= sign * co[t];
+    };
+    for (const Sub& x : subs) {
+      if (x.piece) continue;
+      const size_t q = x.q, i = q % n;
+      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+      const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                   b5 = w * R * Rp;
+      const double B[4] = {x.r1, std::min(x.r2, x.r1 + tau), std::max(x.r2, x.r1 + tau),
+                           x.r2 + tau};
+      int lo[4];
+      for (int t = 0; t < 4; ++t) lo[t] = std::clamp(count_le(B[t]), ib0, ib1);
+      if (lo[0] == lo[3]) continue;
+      const double S0 = s0[q], C0 = c0[q];
+      const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
+      // End terms (is, ic, izs, izc, iz) at a fixed rho, at the suction plane and at the
+      // discharge plane
+      auto fixed = [&](double uu, double ss, double cc, T4* e) {
+        const double ul = uu * Lt;
+        e[0] = {0, 0, -cc * ik, 0};
+        e[1] = {0, 0, ss * ik, 0};
+        e[2] = {0, 0, -ul * cc * ik + ss * ik2, Lt * cc * ik};
+        e[3] = {0, 0, ul * ss * ik + cc * ik2, -Lt * ss * ik};
+        e[4] = {0, 0, ul, -Lt};
+      };
+      T4 ea[5], eb[5], et[5], ed[5];
+      fixed(x.r1, x.s1, x.c1, ea);
+      fixed(x.r2, x.s2, x.c2, eb);
+      et[0] = {-C0 * ik, S0 * ik, 0, 0};
+      et[1] = {S0 * ik, C0 * ik, 0, 0};
+      et[2] = {S0 * ik2, C0 * ik2, 0, 0};
+      et[3] = {C0 * ik2, -S0 * ik2, 0, 0};
+      et[4] = {0, 0, 0, 0};
+      ed[0] = {-CL * ik, SL * ik, 0, 0};
+      ed[1] = {SL * ik, CL * ik, 0, 0};
+      ed[2] = {L * CL * ik + SL * ik2, -L * SL * ik + CL * ik2, 0, 0};
+      ed[3] = {-L * SL * ik + CL * ik2, -L * CL * ik - SL * ik2, 0, 0};
+      ed[4] = {0, 0, -L, 0};
+      const int gi = label_index(x.G);
+      // regime r: integral from lower end to upper end
+      const T4* lower[3] = {ea, x.r2 <= x.r1 + tau ? ea : ed, ed};
+      const T4* upper[3] = {et, x.r2 <= x.r1 + tau ? eb : et, eb};
+      for (int r = 0; r < 3; ++r) {
+        if (lo[r] == lo[r + 1]) continue;
+        double co[24];
+        for (int t = 0; t < 4; ++t) {
+          const double S1 = upper[r][0][t] - lower[r][0][t], C1 = upper[r][1][t] - lower[r][1][t],
+                       Zs = upper[r][2][t] - lower[r][2][t], Zc = upper[r][3][t] - lower[r][3][t],
+                       Z0 = upper[r][4][t] - lower[r][4][t];
+          co[0 * 4 + t] = -(b1 * S1 + b2 * C1);
+          co[1 * 4 + t] = -(b2 * S1 - b1 * C1);
+          co[2 * 4 + t] = -b3 * Z0;
+          co[3 * 4 + t] = -(b4 * S1 - b2 * Zs + b1 * Zc);
+          co[4 * 4 + t] = -(b1 * Zs + b2 * Zc - b4 * C1);
+          co[5 * 4 + t] = b5 * Z0;
+        }
+        add_range(lo[r], lo[r + 1], gi, co, 1.0);
+        if (!x.own_unsealed) {
+          add_range(lo[r], lo[r + 1], label_index(x.H), co, -1.0);
+          continue;
+        }
+        // own label changing with tm: cut the range where the chamber index steps
+        for (int ia = lo[r]; ia < lo[r + 1];) {
+          const double k = own_k(x.hsig, tmv[ia]);
+          const int ic = static_cast<int>(
+              std::lower_bound(tmv.begin() + ia, tmv.begin() + lo[r + 1],
+                               x.hsig + (k + 1) * P) - tmv.begin());
+          add_range(ia, std::max(ic, ia + 1), label_index(-smn[q] - k * P + s.offset), co,
+                    -1.0);
+          ia = std::max(ic, ia + 1);
+        }
+      }
+    }
+    std::vector<double> run(static_cast<size_t>(nL) * 24, 0.0);
+    for (int ia = ib0; ia < ib1; ++ia) {
+      const double* d = &diff[static_cast<size_t>(ia - ib0) * nL * 24];
+      for (size_t t = 0; t < run.size(); ++t) run[t] += d[t];
+      const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
+      double* a = &acc[6 * ia];
+      for (int l = 0; l < nL; ++l) {
+        const double pr = pressure(tm + labels[l]);
+        const double* co = &run[static_cast<size_t>(l) * 24];
+        for (int c = 0; c < 6; ++c)
+          a[c] += pr * (co[4 * c] * ct + co[4 * c + 1] * st + co[4 * c + 2] + co[4 * c + 3] * tm);
+      }
+    }
+  }
+}
+
+// Reference (direct = true) and the z trapezoid (z_intervals > 0): line by line.
+void add_line_by_line(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
+                      int m, std::vector<double>& acc) {
+  const int n_angles = t.n_angles;
+  const Profile& p = t.p;
+  const ChamberSide& s = t.s;
+  const auto& dr = t.dr;
+  const int n = t.n;
+  const size_t tot = t.tot;
+  const double P = t.P, kap = t.kap;
+  const double L = t.L, tau = t.tau;
+  const auto &s0 = t.s0, &c0 = t.c0, &sx = t.sx, &cx = t.cx, &sg = t.sg, &smn = t.smn;
+  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
+  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+  const auto& lp = cp.lines;
+  auto run_part = [&](auto&&... args) { add_run_part(t, cp, pressure, args...); };
+  // Points outside, angles inside: the chamber index k of a line only grows with the male
+  // angle, so it is updated by comparison instead of floor() at every angle.  k is the
+  // largest integer with sig + k P <= (male angle) (sealed) or <= angle - tau/2 (unsealed).
+  for (size_t q = 0, i = 0; q < tot; ++q, i = (i + 1 == static_cast<size_t>(n) ? 0 : i + 1)) {
+    const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
+    const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
+                 b5 = w * R * Rp;
+    const bool sealed = s.sealed[i];
+    const double sig = sg[q] + (sealed ? 0.0 : 0.5 * tau), smin = smn[q];
+    const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
+    double k = std::floor((tmv[0] - sig) * iP);
+    if (sig + k * P > tmv[0]) k -= 1;
+    if (sig + (k + 1) * P <= tmv[0]) k += 1;
+    for (int ia = 0; ia < n_angles; ++ia) {
+      const double tm = tmv[ia];
+      while (sig + (k + 1) * P <= tm) k += 1;
+      const double sa0 = s0[q] * ctv[ia] + c0[q] * stv[ia];
+      const double ca0 = c0[q] * ctv[ia] - s0[q] * stv[ia];
+      const double sal = sa0 * cL + ca0 * sL, cal = ca0 * cL - sa0 * sL;
+      const double rs = sig + k * P;
+      const bool cross = sealed && rs >= tm - tau;
+      const double zs = cross ? (rs - tm) * Lt : 0.0;
+      const double pn = pressure(tm - smin - k * P + s.offset);
+      double* a = &acc[6 * ia];
+      if (m == 0) {
+        // Exact helix integrals, both segments folded into one weighted difference:
+        // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
+        double S1, C1, Zs, Zc, Z0;
+        const double e0s = -ca0 * ik, e0c = sa0 * ik, e0zs = sa0 * ik2, e0zc = ca0 * ik2;
+        const double els = -cal * ik, elc = sal * ik, elzs = L * cal * ik + sal * ik2,
+                     elzc = -L * sal * ik + cal * ik2;
+        if (cross) {
+          const double po = pressure(tm - smin - (k - 1) * P + s.offset);
+          const double ezzs = zs * ezs + sx[i] * ik2, ezzc = zs * ezc + cx[i] * ik2;
+          const double dp = po - pn;
+          S1 = pn * e0s + dp * ezs - po * els;
+          C1 = pn * e0c + dp * ezc - po * elc;
+          Zs = pn * e0zs + dp * ezzs - po * elzs;
+          Zc = pn * e0zc + dp * ezzc - po * elzc;
+          Z0 = pn * (0.0 - zs) + po * (zs + L);
+        } else {
+          S1 = pn * (e0s - els), C1 = pn * (e0c - elc), Zs = pn * (e0zs - elzs),
+          Zc = pn * (e0zc - elzc), Z0 = pn * L;
+        }
+        a[0] -= b1 * S1 + b2 * C1;
+        a[1] -= b2 * S1 - b1 * C1;
+        a[2] -= b3 * Z0;
+        a[3] -= b4 * S1 - (b2 * Zs - b1 * Zc);
+        a[4] -= (b1 * Zs + b2 * Zc) - b4 * C1;
+        a[5] += b5 * Z0;
+      } else {
+        const double gl = std::atan2(sal, cal);
+        if (cross) {
+          const double po = pressure(tm - smin - (k - 1) * P + s.offset);
+          add_segment_trap(a, pn * w, R, Rp, kap, gl + kap * (zs + L), zs, 0.0, m);
+          add_segment_trap(a, po * w, R, Rp, kap, gl, -L, zs, m);
+        } else {
+          add_segment_trap(a, pn * w, R, Rp, kap, gl, -L, 0.0, m);
+        }
+      }
+      // Beyond the chord: the line's pieces, own label split at the seal crossing.
+      const auto& pl = lp[q];
+      if (pl.empty()) continue;
+      const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
+      const double t0 = tm - tau;
+      for (const ChordPiece& c : pl) {
+        if (c.r2 <= t0 || c.r1 >= tm) continue;
+        double u1 = t0, s1 = sal, c1 = cal, u2 = tm, s2 = sa0, c2 = ca0;
+        if (c.r1 > t0) u1 = c.r1, s1 = c.s1, c1 = c.c1;
+        if (c.r2 < tm) u2 = c.r2, s2 = c.s2, c2 = c.c2;
+        const double poth = c.run >= 0 ? 0.0 : pressure(tm + c.G);
+        auto addp = [&](double ua, double sa, double ca, double ub, double sb, double cb,
+                        double pown) {
+          if (c.run >= 0) {
+            run_part(a, tm, q, c, ua, sa, ca, ub, sb, cb, pown);
+            return;
+          }
+          if (!(ub > ua) || poth == pown) return;
+          add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((ua - tm) * Lt, sa, ca, kap),
+                      end_terms((ub - tm) * Lt, sb, cb, kap));
+        };
+        if (cross && rs > u1 && rs < u2) {
+          addp(u1, s1, c1, rs, sx[i], cx[i], po_line);
+          addp(rs, sx[i], cx[i], u2, s2, c2, pn);
+        } else {
+          addp(u1, s1, c1, u2, s2, c2, (cross && rs >= u2) ? po_line : pn);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
                             double node_step) const {
   if (n_angles < 2 || n_angles > 100000)
@@ -36,730 +868,31 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
                           "10000, got " + std::to_string(m));
   if (!(node_step > 0.0 && node_step <= 0.1))
     throw InvalidArgument("node_step must be in (0, 0.1] rad, got " + detail::fmt(node_step));
-  const auto& g = seal_.geometry();
-  const double period = 2 * kPi / g.male_lobes;
+  const PressureTable pressure(*this);
   LoadTable out;
   out.angle.resize(n_angles);
   out.male = LoadMatrix::Zero(n_angles, 6);
   out.female = LoadMatrix::Zero(n_angles, 6);
-  // uniform pressure table over (spc, dpo) for O(1) look-up
-  const int np = 4 * static_cast<int>(psi_.size());
-  std::vector<double> ptab(np + 1);
-  const double hp = (dpo_ - spc_) / np, ihp = 1.0 / hp;
-  for (int k = 0; k <= np; ++k) ptab[k] = pressure_at(spc_ + k * hp);
-  ptab[np] = p_dpo_;
-  auto pressure = [&](double psi) {
-    if (!(psi > spc_)) return ps_;
-    if (psi >= dpo_) return pd_;
-    const double r = (psi - spc_) * ihp;
-    const int j = std::min(np - 1, static_cast<int>(r));
-    return ptab[j] + (r - j) * (ptab[j + 1] - ptab[j]);
-  };
-  // Chamber label of the gas column that owns a point in the other rotor's half of the
-  // housing.  The volume gives the gas between the rotors to the male columns on the male side
-  // of the cusp chord and to the female columns on the female side; a rotor surface beyond
-  // the chord (male lobe tips on the female side, female lands on the male side) has a column
-  // of zero length and is wetted by the other rotor's column, so it carries that column's
-  // chamber pressure (its own point label would be another chamber: the two rotors' labels
-  // change by different periods, 2pi and 2pi N_f/N_m, across the mesh).  Without this the gas
-  // torques do not match the p-V work (docs/loads.md, "Energy balance").
-  const double A = g.center_distance, ratio = g.ratio();
-  const double Rmo = seal_.male().max_radius(), Rfo = seal_.female().max_radius();
-  const double xc = (A * A + Rmo * Rmo - Rfo * Rfo) / (2 * A);
-  // Along a line, the point of rotor `side` in the slice of phase rho = tm + z tau/L sits at
-  // the fixed polar angle theta + rate rho, so the other rotor's label minus tm is a function
-  // G(rho) of the line alone (for columns split at a seal angle; an unsealed column's label
-  // depends on tm itself, see `run` below).  The pieces of constant label beyond the chord are
-  // found once per line (nodes every node_step rad of rho, each change located by bisection to
-  // round-off) and reused at every male angle.  Copies of a point pass the same places one male
-  // pitch apart (theta + j pitch + rate rho = theta + rate (rho + j D), D = pitch/rate =
-  // +-2pi/N_m), so copy 0 is searched over the union of the copies' ranges and the others take
-  // its pieces shifted by j D, with their own labels evaluated inside each piece.
-  struct ChordPiece {
-    double r1, r2, G, s1, c1, s2, c2;
-    // Unsealed columns of the other rotor (run >= 0): label -smo - k P_o + offset_o with
-    // k = floor((tm - sigma(rho)) / P_o); sigma (the columns' seal angle + tau/2) is sampled
-    // at run_rho/run_sig[run, run + nrun) for copy 0; this copy has rho = rho_0 + rsh and
-    // sigma = sigma_0 + ssh.
-    double smo = 0.0, rsh = 0.0, ssh = 0.0;
-    int run = -1, nrun = 0;
-    bool mono = true;
-  };
   for (int side = 0; side < 2; ++side) {
-    const ChamberSide& s = side == 0 ? male_ : female_;
-    const Profile& p = side == 0 ? seal_.male() : seal_.female();
-    const auto dr = p.dradius(d);
-    const int n = p.size(), N = s.lobes;
-    const double P = s.period, kap = s.kappa, rate = s.rate;
-    // Per (copy, point): section angle at z = 0 for male angle 0, and the crossing angle
-    // (fixed frame), the same for every lobe copy.  Angles then advance by rotation.
-    const size_t tot = static_cast<size_t>(N) * n;
-    std::vector<double> s0(tot), c0(tot), sx(n), cx(n), sg(tot), smn(tot);
-    for (int i = 0; i < n; ++i) {
-      const double a = p.theta()[i] + rate * s.sigma[i];
-      sx[i] = std::sin(a), cx[i] = std::cos(a);
+    const SideTables t(*this, side, d, n_angles);
+    const ChordPieces cp = find_chord_pieces(t, node_step);
+    std::vector<double> acc(6 * n_angles, 0.0);
+    if (m == 0 && !direct) {
+      add_grouped_helix(t, pressure, acc);
+      add_swept_chord(t, cp, pressure, acc);
+    } else {
+      add_line_by_line(t, cp, pressure, m, acc);
     }
-    for (int j = 0; j < N; ++j)
-      for (int i = 0; i < n; ++i) {
-        const size_t q = static_cast<size_t>(j) * n + i;
-        const double th = p.theta()[i] + j * p.pitch();
-        s0[q] = std::sin(th), c0[q] = std::cos(th);
-        sg[q] = s.sigma[i] + j * s.shift;
-        smn[q] = s.sigma_min[i] + j * s.shift;
-      }
-    const double sL = std::sin(-kap * L_), cL = std::cos(-kap * L_);
-    const double ik = 1.0 / kap, iP = 1.0 / P, Lt = L_ / tau_;
-    // distance from the own centre to the cusp chord, and the direction of the other centre
-    const double dc = side == 0 ? xc : A - xc, cdir = side == 0 ? 0.0 : kPi;
     LoadMatrix& res = side == 0 ? out.male : out.female;
-    // ---- Stage 1: pieces of the other rotor's label beyond the chord, per line (see
-    // ChordPiece above).
-    const ChamberSide& os = side == 0 ? female_ : male_;
-    const double Po = os.period, iPo = 1.0 / Po;
-    std::vector<std::vector<ChordPiece>> lp(tot);
-    std::vector<double> run_rho, run_sig;
-    {
-      const double D = (side == 0 ? 1.0 : -1.0) * period;  // copy shift in rho
-      const double dlo = -tau_ - 1e-9, dhi = period + 1e-9;
-      // The other rotor's column at a point of the slice of phase rho, with an O(1) bucketed
-      // locate of the nearest table point.
-      const Profile& op = side == 0 ? seal_.female() : seal_.male();
-      const int on = op.size(), oN = op.lobes();
-      const double oth0 = op.theta()[0], opitch = op.pitch(), iopitch = 1.0 / opitch;
-      const int nbk = 4 * on;
-      std::vector<int> bidx(nbk + 1);
-      for (int b = 0, i = 0; b <= nbk; ++b) {
-        const double x = opitch * b / nbk;
-        while (i + 1 < on && op.theta()[i + 1] - oth0 <= x) ++i;
-        bidx[b] = i;
-      }
-      struct Col {
-        bool sealed;
-        double G, smo, sig;  // G: label minus tm (sealed); sig: seal angle + tau/2 (unsealed)
-      };
-      auto column = [&](double sq, double cq, double R, double rho) {
-        const double th = side == 0 ? std::atan2(R * sq, R * cq - A) + ratio * rho
-                                    : std::atan2(R * sq, A + R * cq) - rho;
-        double a = th - oth0;
-        double cyc = std::floor(a * iopitch);
-        a -= cyc * opitch;
-        if (a < 0) a += opitch, cyc -= 1;
-        if (a >= opitch) a -= opitch, cyc += 1;
-        int i = bidx[std::min(nbk, static_cast<int>(a * nbk * iopitch))];
-        while (i + 1 < on && op.theta()[i + 1] - oth0 <= a) ++i;
-        const double tnext = (i + 1 < on ? op.theta()[i + 1] : oth0 + opitch) - oth0;
-        if (tnext - a < a - (op.theta()[i] - oth0)) {
-          if (++i == on) i = 0, cyc += 1;
-        }
-        int c = static_cast<int>(std::fmod(cyc, static_cast<double>(oN)));
-        if (c < 0) c += oN;
-        const double sgo = os.sigma[i] + c * os.shift, smo = os.sigma_min[i] + c * os.shift;
-        if (!os.sealed[i]) return Col{false, 0.0, smo, sgo + 0.5 * tau_};
-        return Col{true, -smo - std::floor((rho - sgo) * iPo) * Po + os.offset, smo, 0.0};
-      };
-      // search key: the label for sealed columns, one key per groove for unsealed ones
-      constexpr double kRunKey = 1e4;
-      auto key_sc = [&](double sq, double cq, double R, double rho) {
-        const Col c = column(sq, cq, R, rho);
-        return c.sealed ? c.G : kRunKey + c.smo;
-      };
-      auto key = [&](double th_line, double R, double rho) {
-        const double gq = th_line + rate * rho;
-        return key_sc(std::sin(gq), std::cos(gq), R, rho);
-      };
-      auto same = [](double x, double y) { return std::abs(x - y) < 1e-9; };
-      // pieces of the line at table angle th_line (copy included) over rho in [lo, hi]
-      auto search = [&](double th_line, double R, double half, double lo, double hi,
-                        std::vector<ChordPiece>& outp) {
-        const double fa = th_line + rate * lo - cdir, fb = th_line + rate * hi - cdir;
-        const double flo = std::min(fa, fb), fhi = std::max(fa, fb);
-        for (double nw = std::ceil((flo - half) / (2 * kPi)); nw * 2 * kPi - half < fhi; nw += 1) {
-          const double f1 = std::max(flo, nw * 2 * kPi - half);
-          const double f2 = std::min(fhi, nw * 2 * kPi + half);
-          if (!(f2 > f1)) continue;
-          double ra = (f1 - th_line + cdir) / rate, rb = (f2 - th_line + cdir) / rate;
-          if (ra > rb) std::swap(ra, rb);
-          ra = std::max(ra, lo), rb = std::min(rb, hi);
-          if (!(rb > ra)) continue;
-          const int nn = std::max(1, static_cast<int>(std::ceil((rb - ra) / node_step)));
-          double left = ra, gl = key(th_line, R, ra);
-          auto push = [&](double x1, double x2, double g) {
-            if (!(x2 > x1)) return;
-            if (!outp.empty() && outp.back().r2 == x1 && same(outp.back().G, g)) {
-              outp.back().r2 = x2;
-            } else {
-              outp.push_back(ChordPiece{x1, x2, g, 0, 0, 0, 0});
-            }
-          };
-          double xl = ra;
-          // node angles by rotation (|error| ~ nn * 1e-16 rad: it only places the nodes)
-          const double dg = rate * (rb - ra) / nn, sdg = std::sin(dg), cdg = std::cos(dg);
-          double sn = std::sin(th_line + rate * ra), cn = std::cos(th_line + rate * ra);
-          for (int kk = 1; kk <= nn; ++kk) {
-            const double xr = kk == nn ? rb : ra + (rb - ra) * kk / nn;
-            const double sn1 = sn * cdg + cn * sdg;
-            cn = cn * cdg - sn * sdg, sn = sn1;
-            const double gr = kk == nn ? key(th_line, R, xr) : key_sc(sn, cn, R, xr);
-            while (!same(gr, gl)) {
-              double u = xl, v = xr;  // key(u) == gl, key(v) != gl
-              for (int it = 0; it < 60 && v - u > 1e-12 * (1.0 + std::abs(u)); ++it) {
-                const double mid = 0.5 * (u + v);
-                if (same(key(th_line, R, mid), gl)) u = mid; else v = mid;
-              }
-              const double xc = 0.5 * (u + v);
-              push(left, xc, gl);
-              left = xc, xl = v, gl = key(th_line, R, v);
-            }
-            xl = xr;
-          }
-          push(left, rb, gl);
-        }
-      };
-      // seal angles of the unsealed columns along a run piece: cell-centred samples every
-      // node_step / 8 (nearest table point, as the label), linear in between
-      const double hs = node_step / 8;
-      std::vector<ChordPiece> base;
-      std::vector<double> base_smo;
-      for (int i = 0; i < n; ++i) {
-        const double R = p.radius()[i];
-        if (!(R > dc)) continue;
-        const double half = std::acos(dc / R), th = p.theta()[i];
-        base.clear(), base_smo.clear();
-        search(th, R, half, dlo + std::min(0.0, (N - 1) * D), dhi + std::max(0.0, (N - 1) * D),
-               base);
-        for (ChordPiece& b : base) {
-          base_smo.push_back(b.G - kRunKey);
-          if (!(b.G > 0.5 * kRunKey)) continue;
-          const int ns = std::max(2, static_cast<int>(std::ceil((b.r2 - b.r1) / hs)));
-          b.run = static_cast<int>(run_rho.size()), b.nrun = ns;
-          int up = 0, down = 0, valid = 0;
-          for (int k = 0; k < ns; ++k) {
-            const double x = b.r1 + (b.r2 - b.r1) * (k + 0.5) / ns, gq = th + rate * x;
-            const Col c = column(std::sin(gq), std::cos(gq), R, x);
-            run_rho.push_back(x);
-            // a sealed column between two nodes (a flip the search stepped over): take the
-            // neighbouring unsealed sample's value
-            run_sig.push_back(c.sealed ? std::nan("") : c.sig);
-            valid += !c.sealed;
-          }
-          double* sv = &run_sig[b.run];
-          if (valid == 0) {
-            for (int k = 0; k < ns; ++k) sv[k] = 0.0;  // cannot happen: the key says unsealed
-          } else {
-            for (int k = 1; k < ns; ++k)
-              if (std::isnan(sv[k])) sv[k] = sv[k - 1];
-            for (int k = ns - 2; k >= 0; --k)
-              if (std::isnan(sv[k])) sv[k] = sv[k + 1];
-          }
-          for (int k = 1; k < ns; ++k) up += sv[k] > sv[k - 1], down += sv[k] < sv[k - 1];
-          b.mono = up == 0 || down == 0;
-        }
-        for (int j = 0; j < N; ++j) {
-          auto& dst = lp[static_cast<size_t>(j) * n + i];
-          const double thj = th + j * p.pitch();
-          for (size_t ib = 0; ib < base.size(); ++ib) {
-            const ChordPiece& b = base[ib];
-            const double r1 = std::max(dlo, b.r1 - j * D), r2 = std::min(dhi, b.r2 - j * D);
-            if (!(r2 > r1)) continue;
-            // this copy's column inside the piece (the positions are exact images)
-            const double xm = 0.5 * (r1 + r2), gm = thj + rate * xm;
-            const Col c = column(std::sin(gm), std::cos(gm), R, xm);
-            ChordPiece pc{r1, r2, c.sealed ? c.G : 0.0, std::sin(thj + rate * r1),
-                          std::cos(thj + rate * r1), std::sin(thj + rate * r2),
-                          std::cos(thj + rate * r2)};
-            if (b.run >= 0 && !c.sealed) {
-              pc.run = b.run, pc.nrun = b.nrun, pc.mono = b.mono;
-              pc.smo = c.smo, pc.rsh = -j * D, pc.ssh = c.smo - base_smo[ib];
-            }
-            dst.push_back(pc);
-          }
-        }
-      }
-    }
-    // Adds the part [v1, v2] of the run piece c of line q at male angle tm, with the line's own
-    // pressure pown: cut where an unsealed column's chamber changes (sigma linear between
-    // the samples).
-    auto run_part = [&](double* a, double tm, size_t q, const ChordPiece& c, double v1, double s1,
-                        double c1, double v2, double s2, double c2, double pown) {
-      if (!(v2 > v1)) return;
-      const double* rr = &run_rho[c.run];
-      const double* ss = &run_sig[c.run];
-      const int ns = c.nrun;
-      const size_t i = q % n;
-      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
-      const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
-      auto first_after = [&](double v) {  // first sample index with rho > v
-        return static_cast<int>(std::upper_bound(rr, rr + ns, v - c.rsh) - rr);
-      };
-      auto sigma_at = [&](double v) {
-        const int j = first_after(v);
-        if (j == 0) return ss[0] + c.ssh;
-        if (j == ns) return ss[ns - 1] + c.ssh;
-        const double t = (v - c.rsh - rr[j - 1]) / (rr[j] - rr[j - 1]);
-        return ss[j - 1] + t * (ss[j] - ss[j - 1]) + c.ssh;
-      };
-      auto kof = [&](double sgv) { return std::floor((tm - sgv) * iPo); };
-      auto add = [&](double x1, double sx1, double cx1, double x2, double sx2, double cx2,
-                     double k) {
-        if (!(x2 > x1)) return;
-        const double poth = pressure(tm - c.smo - k * Po + os.offset);
-        if (poth == pown) return;
-        add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((x1 - tm) * Lt, sx1, cx1, kap),
-                    end_terms((x2 - tm) * Lt, sx2, cx2, kap));
-      };
-      double sgs = sigma_at(v1), kc = kof(sgs);
-      if (c.mono && kof(sigma_at(v2)) == kc) {
-        add(v1, s1, c1, v2, s2, c2, kc);
-        return;
-      }
-      double x = v1, sxx = s1, cxx = c1, xs = v1;
-      for (int j = first_after(v1);; ++j) {
-        const bool last = !(j < ns && rr[j] + c.rsh < v2);
-        const double xr = last ? v2 : rr[j] + c.rsh;
-        const double sgr = last ? sigma_at(v2) : ss[j] + c.ssh, kr = kof(sgr);
-        for (int guard = 0; kr != kc && guard < 64; ++guard) {  // |kr - kc| <= span / P_o + 1
-          const double kn = kr > kc ? kc + 1 : kc - 1;
-          const double lev = tm - std::max(kc, kn) * Po;  // floor switches where sigma = lev
-          const double t = sgr != sgs ? std::clamp((lev - sgs) / (sgr - sgs), 0.0, 1.0) : 0.0;
-          const double xb = std::clamp(xs + t * (xr - xs), x, v2);
-          const double gb = thq + rate * xb, sb = std::sin(gb), cb = std::cos(gb);
-          add(x, sxx, cxx, xb, sb, cb, kc);
-          x = xb, sxx = sb, cxx = cb, kc = kn;
-        }
-        if (last) break;
-        xs = xr, sgs = sgr;
-      }
-      add(x, sxx, cxx, v2, s2, c2, kc);
-    };
-    std::vector<double> tmv(n_angles), stv(n_angles), ctv(n_angles), acc(6 * n_angles, 0.0);
     for (int ia = 0; ia < n_angles; ++ia) {
-      tmv[ia] = period * ia / (n_angles - 1);
-      out.angle[ia] = tmv[ia];
-      stv[ia] = std::sin(rate * tmv[ia]), ctv[ia] = std::cos(rate * tmv[ia]);
-    }
-    const double ik2 = ik * ik;
-    // ---- Stage 2: grouped evaluation of the exact helix integrals (m = 0).  Per line and angle the loads
-    // are pn X + po Y, with X and Y linear in (cos rate tm, sin rate tm, 1, z*) and per-line
-    // coefficients; pn and po depend only on the groove (its birth angle smn) and the chamber
-    // index k, and (k, crossing) is decided by thresholds on the line's seal angle.  So per
-    // groove the lines sorted by seal angle give, for every angle, a few contiguous ranges
-    // of equal (k, crossing), summed by prefix sums.  Identical to the per-line loop below
-    // to round-off (cpp/tests/test_loads.cpp checks both).
-    const bool grouped = m == 0 && !direct;
-    if (grouped) {
-      constexpr int kW = 78;  // 6 outputs x (cross pn: a b c d dsig, cross po: 5, plain pn: a b c)
-      struct Group {
-        std::vector<double> sig;  // sorted effective seal angle
-        std::vector<double> pre;  // prefix sums, (count + 1) x kW
-        bool sealed = true;
-        double smin = 0.0;
-      };
-      std::vector<Group> groups;
-      std::vector<std::pair<double, size_t>> order;
-      for (int pass = 0; pass < 2 * (N + 1); ++pass) {
-        const int key = pass / 2 - 1;  // j - c in [-1, N - 1]
-        const bool want_sealed = pass % 2 == 0;
-        order.clear();
-        for (size_t q = 0; q < tot; ++q) {
-          const int i = static_cast<int>(q % n), j = static_cast<int>(q / n);
-          const int c = i < s.tip ? 1 : 0;
-          if (j - c != key || (s.sealed[i] != 0) != want_sealed) continue;
-          order.emplace_back(sg[q] + (want_sealed ? 0.0 : 0.5 * tau_), q);
-        }
-        if (order.empty()) continue;
-        std::sort(order.begin(), order.end());
-        Group gr;
-        gr.sealed = want_sealed;
-        gr.smin = smn[order[0].second];
-        gr.sig.resize(order.size());
-        gr.pre.assign((order.size() + 1) * kW, 0.0);
-        for (size_t r = 0; r < order.size(); ++r) {
-          const size_t q = order[r].second, i = q % n;
-          const double sgq = order[r].first;
-          gr.sig[r] = sgq;
-          const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
-          const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
-                       b5 = w * R * Rp;
-          const double S0 = s0[q], C0 = c0[q];
-          const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
-          // term vectors over (cos, sin, 1, z*)
-          using T4 = std::array<double, 4>;
-          const T4 e0s{-C0 * ik, S0 * ik, 0, 0}, e0c{S0 * ik, C0 * ik, 0, 0},
-              e0zs{S0 * ik2, C0 * ik2, 0, 0}, e0zc{C0 * ik2, -S0 * ik2, 0, 0};
-          const T4 els{-CL * ik, SL * ik, 0, 0}, elc{SL * ik, CL * ik, 0, 0},
-              elzs{L_ * CL * ik + SL * ik2, -L_ * SL * ik + CL * ik2, 0, 0},
-              elzc{-L_ * SL * ik + CL * ik2, -L_ * CL * ik - SL * ik2, 0, 0};
-          const T4 ezs{0, 0, -cx[i] * ik, 0}, ezc{0, 0, sx[i] * ik, 0},
-              ezzs{0, 0, sx[i] * ik2, -cx[i] * ik}, ezzc{0, 0, cx[i] * ik2, sx[i] * ik},
-              ez0{0, 0, 0, 1};
-          auto sub = [](const T4& x, const T4& y) {
-            return T4{x[0] - y[0], x[1] - y[1], x[2] - y[2], x[3] - y[3]};
-          };
-          // outputs from the five integrals (S1, C1, Zs, Zc, Z0)
-          auto outputs = [&](const T4& S1, const T4& C1, const T4& Zs, const T4& Zc,
-                             const T4& Z0, double* dst, int width) {
-            for (int t = 0; t < 4; ++t) {
-              const double o[6] = {-(b1 * S1[t] + b2 * C1[t]), -(b2 * S1[t] - b1 * C1[t]),
-                                   -b3 * Z0[t], -(b4 * S1[t] - b2 * Zs[t] + b1 * Zc[t]),
-                                   -(b1 * Zs[t] + b2 * Zc[t] - b4 * C1[t]), b5 * Z0[t]};
-              for (int c = 0; c < 6; ++c) {
-                if (t < 3) dst[c * width + t] = o[c];
-                else if (width == 5) dst[c * width + 3] = o[c], dst[c * width + 4] = o[c] * sgq;
-              }
-            }
-          };
-          double row[kW];
-          const T4 zL{0, 0, L_, 0};
-          outputs(sub(e0s, ezs), sub(e0c, ezc), sub(e0zs, ezzs), sub(e0zc, ezzc),
-                  T4{0, 0, 0, -1}, row, 5);
-          outputs(sub(ezs, els), sub(ezc, elc), sub(ezzs, elzs), sub(ezzc, elzc),
-                  T4{0, 0, L_, 1}, row + 30, 5);
-          outputs(sub(e0s, els), sub(e0c, elc), sub(e0zs, elzs), sub(e0zc, elzc), zL, row + 60,
-                  3);
-          (void)ez0;
-          const double* prev = &gr.pre[r * kW];
-          double* cur = &gr.pre[(r + 1) * kW];
-          for (int c = 0; c < kW; ++c) cur[c] = prev[c] + row[c];
-        }
-        groups.push_back(std::move(gr));
-      }
-      for (int ia = 0; ia < n_angles; ++ia) {
-        const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
-        double* a = &acc[6 * ia];
-        for (const Group& gr : groups) {
-          const auto& sv = gr.sig;
-          const double smax = sv.back(), smin_s = sv.front();
-          auto range_sum = [&](size_t lo, size_t hi, double pres, int off, int width, double kP) {
-            if (!(hi > lo) || pres == 0.0) return;
-            const double* A = &gr.pre[hi * kW + off];
-            const double* B = &gr.pre[lo * kW + off];
-            for (int c = 0; c < 6; ++c) {
-              const double* x = A + c * width;
-              const double* y = B + c * width;
-              double v = (x[0] - y[0]) * ct + (x[1] - y[1]) * st + (x[2] - y[2]);
-              if (width == 5) v += Lt * ((x[4] - y[4]) + (kP - tm) * (x[3] - y[3]));
-              a[c] += pres * v;
-            }
-          };
-          auto ub = [&](double x) {
-            return static_cast<size_t>(std::upper_bound(sv.begin(), sv.end(), x) - sv.begin());
-          };
-          auto lb = [&](double x) {
-            return static_cast<size_t>(std::lower_bound(sv.begin(), sv.end(), x) - sv.begin());
-          };
-          // k such that tm - (k + 1) P < sig <= tm - k P for some line of the group
-          const double k_lo = std::floor((tm - smax) * iP) - 1, k_hi = std::floor((tm - smin_s) * iP) + 1;
-          for (double k = k_lo; k <= k_hi; k += 1) {
-            const double kP = k * P;
-            const double pn = pressure(tm - gr.smin - kP + s.offset);
-            // the same expression for the top of k + 1 and the bottom of k: a partition
-            const size_t i_top = ub(tm - k * P), i_bot = ub(tm - (k + 1) * P);
-            if (gr.sealed) {
-              const double po = pressure(tm - gr.smin - (k - 1) * P + s.offset);
-              const size_t i_cr = lb(tm - kP - tau_);
-              range_sum(std::max(i_cr, i_bot), i_top, pn, 0, 5, kP);
-              range_sum(std::max(i_cr, i_bot), i_top, po, 30, 5, kP);
-              range_sum(i_bot, std::max(i_bot, std::min(i_cr, i_top)), pn, 60, 3, kP);
-            } else {
-              range_sum(i_bot, i_top, pn, 60, 3, kP);
-            }
-          }
-        }
-      }
-    }
-    // ---- Stage 3: beyond the chord, grouped (m = 0): every piece of every line is further split where the
-    // line's own label changes (rho = sig + k P: for a sealed line the own label, too, is a
-    // function of rho alone; an unsealed line's label is constant along it and changes with
-    // tm), then swept over the angles (below).
-    // A line's own label at male angle tm: chamber index k, the largest with sig + k P <= tm.
-    auto own_k = [&](double sig, double tm) {
-      double k = std::floor((tm - sig) * iP);
-      if (sig + k * P > tm) k -= 1;
-      if (sig + (k + 1) * P <= tm) k += 1;
-      return k;
-    };
-    if (grouped) {
-      using T4 = std::array<double, 4>;  // over (cos rate tm, sin rate tm, 1, tm)
-      struct Sub {
-        double r1, r2, G, H, s1, c1, s2, c2;
-        size_t q;
-        const ChordPiece* piece;  // run pieces: label per angle (run_part)
-        bool own_unsealed;        // own label H(tm) from hsig (the end-plane rule)
-        double hsig;
-      };
-      std::vector<Sub> subs;
-      std::vector<double> labels;
-      for (size_t q = 0; q < tot; ++q) {
-        const int i = static_cast<int>(q % n);
-        const double sig = sg[q], sminq = smn[q];
-        const double thq = p.theta()[i] + static_cast<double>(q / n) * p.pitch();
-        for (const ChordPiece& c : lp[q]) {
-          const ChordPiece* pc = c.run >= 0 ? &c : nullptr;
-          if (!s.sealed[i]) {  // own label constant along the line, changes with tm
-            subs.push_back(Sub{c.r1, c.r2, c.G, 0.0, c.s1, c.c1, c.s2, c.c2, q, pc, true,
-                               sig + 0.5 * tau_});
-            continue;
-          }
-          // own chamber boundaries rho = sig + k P inside the piece
-          double k = std::floor((c.r1 - sig) * iP);
-          if (sig + k * P > c.r1) k -= 1;
-          double u = c.r1, su = c.s1, cu = c.c1;
-          while (true) {
-            const double b = sig + (k + 1) * P;
-            const double H = -sminq - k * P + s.offset;
-            if (b < c.r2) {
-              const double sb = std::sin(thq + rate * b), cb = std::cos(thq + rate * b);
-              if (b > u) subs.push_back(Sub{u, b, c.G, H, su, cu, sb, cb, q, pc, false, 0.0});
-              u = b, su = sb, cu = cb, k += 1;
-            } else {
-              subs.push_back(Sub{u, c.r2, c.G, H, su, cu, c.s2, c.c2, q, pc, false, 0.0});
-              break;
-            }
-          }
-        }
-      }
-      for (const Sub& x : subs) {
-        if (x.piece) continue;
-        labels.push_back(x.G);
-        if (!x.own_unsealed) {
-          labels.push_back(x.H);
-        } else {
-          for (double k = own_k(x.hsig, tmv.front()); k <= own_k(x.hsig, tmv.back()); k += 1)
-            labels.push_back(-smn[x.q] - k * P + s.offset);
-        }
-      }
-      std::sort(labels.begin(), labels.end());
-      labels.erase(std::unique(labels.begin(), labels.end(),
-                               [](double x, double y) { return std::abs(x - y) < 1e-10; }),
-                   labels.end());
-      const int nL = static_cast<int>(labels.size());
-      auto label_index = [&](double v) {
-        return static_cast<int>(std::lower_bound(labels.begin(), labels.end(), v - 1e-10) -
-                                labels.begin());
-      };
-      const double hstep = period / (n_angles - 1);
-      // number of grid angles tm_ia = hstep ia <= x
-      auto count_le = [&](double x) {
-        const double f = std::floor(x / hstep) + 1;
-        return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(n_angles)));
-      };
-      // Run pieces: evaluated per angle (the unsealed column's chamber changes with tm).
-      for (const Sub& x : subs) {
-        if (!x.piece) continue;
-        const size_t q = x.q;
-        const double S0 = s0[q], C0 = c0[q];
-        const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
-        for (int ia = count_le(x.r1), ie = count_le(x.r2 + tau_); ia < ie; ++ia) {
-          const double tm = tmv[ia], ct = ctv[ia], st = stv[ia], t0 = tm - tau_;
-          if (x.r2 <= t0 || x.r1 >= tm) continue;
-          double u1 = t0, s1 = SL * ct + CL * st, c1 = CL * ct - SL * st;
-          double u2 = tm, s2 = S0 * ct + C0 * st, c2 = C0 * ct - S0 * st;
-          if (x.r1 > t0) u1 = x.r1, s1 = x.s1, c1 = x.c1;
-          if (x.r2 < tm) u2 = x.r2, s2 = x.s2, c2 = x.c2;
-          const double H =
-              x.own_unsealed ? -smn[q] - own_k(x.hsig, tm) * P + s.offset : x.H;
-          run_part(&acc[6 * ia], tm, q, *x.piece, u1, s1, c1, u2, s2, c2, pressure(tm + H));
-        }
-      }
-      // Other pieces: swept over the angles.  A piece contributes (p(tm + G) - p(tm + H))
-      // times integrals linear in (cos rate tm, sin rate tm, 1, tm): clipped by the suction
-      // plane (rho = tm), whole, clipped by the discharge plane (rho = tm - tau) -- three
-      // index ranges of angles with fixed coefficients, added per label into difference arrays.
-      const int block = std::max(1, std::min(n_angles, (1 << 22) / std::max(1, 24 * nL)));
-      std::vector<double> diff;
-      for (int ib0 = 0; ib0 < n_angles && nL > 0; ib0 += block) {
-        const int ib1 = std::min(n_angles, ib0 + block), nb = ib1 - ib0;
-        diff.assign(static_cast<size_t>(nb + 1) * nL * 24, 0.0);
-        auto add_range = [&](int l0, int l1, int label, const double* co, double sign) {
-          double* d0 = &diff[(static_cast<size_t>(l0 - ib0) * nL + label) * 24];
-          double* d1 = &diff[(static_cast<size_t>(l1 - ib0) * nL + label) * 24];
-          for (int t = 0; t < 24; ++t) d0[t] += sign * co[t], d1[t] -= sign * co[t];
-        };
-        for (const Sub& x : subs) {
-          if (x.piece) continue;
-          const size_t q = x.q, i = q % n;
-          const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
-          const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
-                       b5 = w * R * Rp;
-          const double B[4] = {x.r1, std::min(x.r2, x.r1 + tau_), std::max(x.r2, x.r1 + tau_),
-                               x.r2 + tau_};
-          int lo[4];
-          for (int t = 0; t < 4; ++t) lo[t] = std::clamp(count_le(B[t]), ib0, ib1);
-          if (lo[0] == lo[3]) continue;
-          const double S0 = s0[q], C0 = c0[q];
-          const double SL = S0 * cL + C0 * sL, CL = C0 * cL - S0 * sL;
-          // End terms (is, ic, izs, izc, iz) at a fixed rho, at the suction plane and at the
-          // discharge plane
-          auto fixed = [&](double uu, double ss, double cc, T4* e) {
-            const double ul = uu * Lt;
-            e[0] = {0, 0, -cc * ik, 0};
-            e[1] = {0, 0, ss * ik, 0};
-            e[2] = {0, 0, -ul * cc * ik + ss * ik2, Lt * cc * ik};
-            e[3] = {0, 0, ul * ss * ik + cc * ik2, -Lt * ss * ik};
-            e[4] = {0, 0, ul, -Lt};
-          };
-          T4 ea[5], eb[5], et[5], ed[5];
-          fixed(x.r1, x.s1, x.c1, ea);
-          fixed(x.r2, x.s2, x.c2, eb);
-          et[0] = {-C0 * ik, S0 * ik, 0, 0};
-          et[1] = {S0 * ik, C0 * ik, 0, 0};
-          et[2] = {S0 * ik2, C0 * ik2, 0, 0};
-          et[3] = {C0 * ik2, -S0 * ik2, 0, 0};
-          et[4] = {0, 0, 0, 0};
-          ed[0] = {-CL * ik, SL * ik, 0, 0};
-          ed[1] = {SL * ik, CL * ik, 0, 0};
-          ed[2] = {L_ * CL * ik + SL * ik2, -L_ * SL * ik + CL * ik2, 0, 0};
-          ed[3] = {-L_ * SL * ik + CL * ik2, -L_ * CL * ik - SL * ik2, 0, 0};
-          ed[4] = {0, 0, -L_, 0};
-          const int gi = label_index(x.G);
-          // regime r: integral from lower end to upper end
-          const T4* lower[3] = {ea, x.r2 <= x.r1 + tau_ ? ea : ed, ed};
-          const T4* upper[3] = {et, x.r2 <= x.r1 + tau_ ? eb : et, eb};
-          for (int r = 0; r < 3; ++r) {
-            if (lo[r] == lo[r + 1]) continue;
-            double co[24];
-            for (int t = 0; t < 4; ++t) {
-              const double S1 = upper[r][0][t] - lower[r][0][t], C1 = upper[r][1][t] - lower[r][1][t],
-                           Zs = upper[r][2][t] - lower[r][2][t], Zc = upper[r][3][t] - lower[r][3][t],
-                           Z0 = upper[r][4][t] - lower[r][4][t];
-              co[0 * 4 + t] = -(b1 * S1 + b2 * C1);
-              co[1 * 4 + t] = -(b2 * S1 - b1 * C1);
-              co[2 * 4 + t] = -b3 * Z0;
-              co[3 * 4 + t] = -(b4 * S1 - b2 * Zs + b1 * Zc);
-              co[4 * 4 + t] = -(b1 * Zs + b2 * Zc - b4 * C1);
-              co[5 * 4 + t] = b5 * Z0;
-            }
-            add_range(lo[r], lo[r + 1], gi, co, 1.0);
-            if (!x.own_unsealed) {
-              add_range(lo[r], lo[r + 1], label_index(x.H), co, -1.0);
-              continue;
-            }
-            // own label changing with tm: cut the range where the chamber index steps
-            for (int ia = lo[r]; ia < lo[r + 1];) {
-              const double k = own_k(x.hsig, tmv[ia]);
-              const int ic = static_cast<int>(
-                  std::lower_bound(tmv.begin() + ia, tmv.begin() + lo[r + 1],
-                                   x.hsig + (k + 1) * P) - tmv.begin());
-              add_range(ia, std::max(ic, ia + 1), label_index(-smn[q] - k * P + s.offset), co,
-                        -1.0);
-              ia = std::max(ic, ia + 1);
-            }
-          }
-        }
-        std::vector<double> run(static_cast<size_t>(nL) * 24, 0.0);
-        for (int ia = ib0; ia < ib1; ++ia) {
-          const double* d = &diff[static_cast<size_t>(ia - ib0) * nL * 24];
-          for (size_t t = 0; t < run.size(); ++t) run[t] += d[t];
-          const double tm = tmv[ia], ct = ctv[ia], st = stv[ia];
-          double* a = &acc[6 * ia];
-          for (int l = 0; l < nL; ++l) {
-            const double pr = pressure(tm + labels[l]);
-            const double* co = &run[static_cast<size_t>(l) * 24];
-            for (int c = 0; c < 6; ++c)
-              a[c] += pr * (co[4 * c] * ct + co[4 * c + 1] * st + co[4 * c + 2] + co[4 * c + 3] * tm);
-          }
-        }
-      }
-    }
-    // ---- Reference (direct = true) and z trapezoid (m > 0): line by line.
-    // Points outside, angles inside: the chamber index k of a line only grows with the male
-    // angle, so it is updated by comparison instead of floor() at every angle.  k is the
-    // largest integer with sig + k P <= (male angle) (sealed) or <= angle - tau/2 (unsealed).
-    for (size_t q = 0, i = 0; q < tot; ++q, i = (i + 1 == static_cast<size_t>(n) ? 0 : i + 1)) {
-      const double R = p.radius()[i], Rp = dr[i], w = s.weight[i];
-      const double b1 = w * Rp, b2 = w * R, b3 = w * kap * R * Rp, b4 = w * kap * R * R * Rp,
-                   b5 = w * R * Rp;
-      if (grouped) continue;  // all of it is in the grouped sums and the sweep
-      const bool sealed = s.sealed[i];
-      const double sig = sg[q] + (sealed ? 0.0 : 0.5 * tau_), smin = smn[q];
-      const double ezs = -cx[i] * ik, ezc = sx[i] * ik;
-      double k = std::floor((tmv[0] - sig) * iP);
-      if (sig + k * P > tmv[0]) k -= 1;
-      if (sig + (k + 1) * P <= tmv[0]) k += 1;
-      for (int ia = 0; ia < n_angles; ++ia) {
-        const double tm = tmv[ia];
-        while (sig + (k + 1) * P <= tm) k += 1;
-        const double sa0 = s0[q] * ctv[ia] + c0[q] * stv[ia];
-        const double ca0 = c0[q] * ctv[ia] - s0[q] * stv[ia];
-        const double sal = sa0 * cL + ca0 * sL, cal = ca0 * cL - sa0 * sL;
-        const double rs = sig + k * P;
-        const bool cross = sealed && rs >= tm - tau_;
-        const double zs = cross ? (rs - tm) * Lt : 0.0;
-        const double pn = pressure(tm - smin - k * P + s.offset);
-        double* a = &acc[6 * ia];
-        if (m == 0) {
-          // Exact helix integrals, both segments folded into one weighted difference:
-          // pn (E(0) - E(z*)) + po (E(z*) - E(-L)).
-          double S1, C1, Zs, Zc, Z0;
-          const double e0s = -ca0 * ik, e0c = sa0 * ik, e0zs = sa0 * ik2, e0zc = ca0 * ik2;
-          const double els = -cal * ik, elc = sal * ik, elzs = L_ * cal * ik + sal * ik2,
-                       elzc = -L_ * sal * ik + cal * ik2;
-          if (cross) {
-            const double po = pressure(tm - smin - (k - 1) * P + s.offset);
-            const double ezzs = zs * ezs + sx[i] * ik2, ezzc = zs * ezc + cx[i] * ik2;
-            const double dp = po - pn;
-            S1 = pn * e0s + dp * ezs - po * els;
-            C1 = pn * e0c + dp * ezc - po * elc;
-            Zs = pn * e0zs + dp * ezzs - po * elzs;
-            Zc = pn * e0zc + dp * ezzc - po * elzc;
-            Z0 = pn * (0.0 - zs) + po * (zs + L_);
-          } else {
-            S1 = pn * (e0s - els), C1 = pn * (e0c - elc), Zs = pn * (e0zs - elzs),
-            Zc = pn * (e0zc - elzc), Z0 = pn * L_;
-          }
-          a[0] -= b1 * S1 + b2 * C1;
-          a[1] -= b2 * S1 - b1 * C1;
-          a[2] -= b3 * Z0;
-          a[3] -= b4 * S1 - (b2 * Zs - b1 * Zc);
-          a[4] -= (b1 * Zs + b2 * Zc) - b4 * C1;
-          a[5] += b5 * Z0;
-        } else {
-          const double gl = std::atan2(sal, cal);
-          if (cross) {
-            const double po = pressure(tm - smin - (k - 1) * P + s.offset);
-            add_segment_trap(a, pn * w, R, Rp, kap, gl + kap * (zs + L_), zs, 0.0, m);
-            add_segment_trap(a, po * w, R, Rp, kap, gl, -L_, zs, m);
-          } else {
-            add_segment_trap(a, pn * w, R, Rp, kap, gl, -L_, 0.0, m);
-          }
-        }
-        // Beyond the chord: the line's pieces, own label split at the seal crossing.
-        const auto& pl = lp[q];
-        if (pl.empty()) continue;
-        const double po_line = cross ? pressure(tm - smin - (k - 1) * P + s.offset) : pn;
-        const double t0 = tm - tau_;
-        for (const ChordPiece& c : pl) {
-          if (c.r2 <= t0 || c.r1 >= tm) continue;
-          double u1 = t0, s1 = sal, c1 = cal, u2 = tm, s2 = sa0, c2 = ca0;
-          if (c.r1 > t0) u1 = c.r1, s1 = c.s1, c1 = c.c1;
-          if (c.r2 < tm) u2 = c.r2, s2 = c.s2, c2 = c.c2;
-          const double poth = c.run >= 0 ? 0.0 : pressure(tm + c.G);
-          auto addp = [&](double ua, double sa, double ca, double ub, double sb, double cb,
-                          double pown) {
-            if (c.run >= 0) {
-              run_part(a, tm, q, c, ua, sa, ca, ub, sb, cb, pown);
-              return;
-            }
-            if (!(ub > ua) || poth == pown) return;
-            add_segment(a, (poth - pown) * w, R, Rp, kap, end_terms((ua - tm) * Lt, sa, ca, kap),
-                        end_terms((ub - tm) * Lt, sb, cb, kap));
-          };
-          if (cross && rs > u1 && rs < u2) {
-            addp(u1, s1, c1, rs, sx[i], cx[i], po_line);
-            addp(rs, sx[i], cx[i], u2, s2, c2, pn);
-          } else {
-            addp(u1, s1, c1, u2, s2, c2, (cross && rs >= u2) ? po_line : pn);
-          }
-        }
-      }
-    }
-    for (int ia = 0; ia < n_angles; ++ia)
+      out.angle[ia] = t.tmv[ia];
       for (int c = 0; c < 6; ++c) {
         if (!std::isfinite(acc[6 * ia + c]))
           throw InvalidArgument("non-finite compression load at male angle " +
-                                detail::fmt(tmv[ia]) + " rad: check the profile tables");
+                                detail::fmt(t.tmv[ia]) + " rad: check the profile tables");
         res(ia, c) = acc[6 * ia + c];
       }
+    }
   }
   return out;
 }

@@ -58,6 +58,10 @@ class Compressor {
 
   const SealLine& seal() const { return seal_; }
   double length() const { return L_; }
+  double suction_close() const { return spc_; }
+  double discharge_open() const { return dpo_; }
+  double p_suction() const { return ps_; }
+  double p_discharge() const { return pd_; }
   double wrap_angle() const { return tau_; }
 
   // The cycle on a grid of angle_step (with suction_close and discharge_open as nodes).

@@ -2,13 +2,21 @@
 //
 // y = [q, v], y' = [v, M^-1 (F_b(t, q) + F_ext(t) - G v)], Jacobian
 // [[0, I], [-M^-1 K, -M^-1 G]] from the analytic bearing stiffness.  One RAII object owns the
-// context, vector, matrix, linear solver and integrator memory.  Callbacks never let a C++
-// exception escape into C: they store it and return a failure flag.
+// context, vector, matrix, linear and nonlinear solvers and integrator memory.  Callbacks never
+// let a C++ exception escape into C: they store it and return a failure flag.
+//
+// By default the vector, the Jacobian and the Newton linear solver are the engine's own
+// 10-state kernels (sundials_kernels.hpp): on a problem this small CVODE's time goes into
+// vector operations and a dense LU, and the Schur complement of the block structure solves
+// the 10x10 Newton system with one 5x5 LU.  BDF corrects with Newton's method, Adams with a
+// fixed-point (functional) iteration, CVODE's pairing for non-stiff problems (the bearing
+// stiffness limits nothing at the steps the Hertzian contact onsets force on the error test).
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +27,7 @@
 #include "screwdyn/errors.hpp"
 #include "screwdyn/rotor_system.hpp"
 #include "screwdyn/rotor_system_detail.hpp"
+#include "screwdyn/sundials_kernels.hpp"
 
 namespace screwdyn {
 
@@ -29,34 +38,14 @@ class CvodeRun {
     ws_.init(sys);
     G_ = sys.gyroscopic_matrix();
     minv_ = sys.minv_;
-    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
-    y_ = N_VNew_Serial(10, ctx_);
-    if (!y_) throw std::runtime_error("N_VNew_Serial failed");
-    A_ = SUNDenseMatrix(10, 10, ctx_);
-    if (!A_) throw std::runtime_error("SUNDenseMatrix failed");
-    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
-    if (!ls_) throw std::runtime_error("SUNLinSol_Dense failed");
-    mem_ = CVodeCreate(o.method == Method::CvodeAdams ? CV_ADAMS : CV_BDF, ctx_);
-    if (!mem_) throw std::runtime_error("CVodeCreate failed");
-    set_state(o.q0, o.v0);
-    check(CVodeInit(mem_, &CvodeRun::rhs, 0.0, y_), "CVodeInit");
-    check(CVodeSetErrHandlerFn(mem_, &CvodeRun::err_handler, this), "CVodeSetErrHandlerFn");
-    check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
-    check(CVodeSStolerances(mem_, o.rtol, o.atol), "CVodeSStolerances");
-    check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-    check(CVodeSetJacFn(mem_, &CvodeRun::jac), "CVodeSetJacFn");
-    check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
-          "CVodeSetMaxNumSteps");
-    check(CVodeSetMaxStep(mem_, std::max(o.dt, 1e-12) * 10.0), "CVodeSetMaxStep");
-    if (o.max_order > 0) check(CVodeSetMaxOrd(mem_, o.max_order), "CVodeSetMaxOrd");
+    try {
+      setup(o);
+    } catch (...) {
+      release();
+      throw;
+    }
   }
-  ~CvodeRun() {
-    if (mem_) CVodeFree(&mem_);
-    if (ls_) SUNLinSolFree(ls_);
-    if (A_) SUNMatDestroy(A_);
-    if (y_) N_VDestroy(y_);
-    if (ctx_) SUNContext_Free(&ctx_);
-  }
+  ~CvodeRun() { release(); }
   CvodeRun(const CvodeRun&) = delete;
   CvodeRun& operator=(const CvodeRun&) = delete;
 
@@ -126,6 +115,62 @@ class CvodeRun {
   }
 
  private:
+  void setup(const SimulationOptions& o) {
+    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
+    mem_ = CVodeCreate(o.method == Method::CvodeAdams ? CV_ADAMS : CV_BDF, ctx_);
+    if (!mem_) throw std::runtime_error("CVodeCreate failed");
+    if (o.sundials_dense) {
+      y_ = N_VNew_Serial(10, ctx_);
+      if (!y_) throw std::runtime_error("N_VNew_Serial failed");
+    } else {
+      y_ = detail::sun::new_vector(ctx_);
+      if (!y_) throw std::runtime_error("allocating the state vector failed");
+    }
+    const bool fixed_point =
+        o.nonlinear_solver == NonlinearSolver::FixedPoint ||
+        (o.nonlinear_solver == NonlinearSolver::Auto && o.method == Method::CvodeAdams);
+    if (fixed_point) {
+      nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
+      if (!nls_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+    } else if (o.sundials_dense) {
+      A_ = SUNDenseMatrix(10, 10, ctx_);
+      if (!A_) throw std::runtime_error("SUNDenseMatrix failed");
+      ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+      if (!ls_) throw std::runtime_error("SUNLinSol_Dense failed");
+    } else {
+      A_ = detail::sun::new_block_matrix(ctx_);
+      if (!A_) throw std::runtime_error("allocating the Jacobian failed");
+      ls_ = detail::sun::new_block_solver(ctx_);
+      if (!ls_) throw std::runtime_error("allocating the linear solver failed");
+    }
+    set_state(o.q0, o.v0);
+    check(CVodeInit(mem_, &CvodeRun::rhs, 0.0, y_), "CVodeInit");
+    check(CVodeSetErrHandlerFn(mem_, &CvodeRun::err_handler, this), "CVodeSetErrHandlerFn");
+    check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
+    check(CVodeSStolerances(mem_, o.rtol, o.atol), "CVodeSStolerances");
+    if (nls_) {
+      check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
+    } else {
+      check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
+      check(CVodeSetJacFn(mem_, &CvodeRun::jac), "CVodeSetJacFn");
+    }
+    check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
+          "CVodeSetMaxNumSteps");
+    check(CVodeSetMaxStep(mem_, std::max(o.dt, 1e-12) * 10.0), "CVodeSetMaxStep");
+    if (o.max_order > 0) check(CVodeSetMaxOrd(mem_, o.max_order), "CVodeSetMaxOrd");
+  }
+  void release() noexcept {
+    if (mem_) CVodeFree(&mem_);
+    if (nls_) SUNNonlinSolFree(nls_);
+    if (ls_) SUNLinSolFree(ls_);
+    if (A_) SUNMatDestroy(A_);
+    if (y_) N_VDestroy(y_);
+    nls_ = nullptr;
+    ls_ = nullptr;
+    A_ = nullptr;
+    y_ = nullptr;
+    if (ctx_) SUNContext_Free(&ctx_);
+  }
   void check(int flag, const char* call) const {
     if (flag < 0) {
       std::ostringstream os;
@@ -169,14 +214,19 @@ class CvodeRun {
     long v = 0;
     CVodeGetNumSteps(mem_, &v);
     s.steps = v;
+    v = 0;
     CVodeGetNumRhsEvals(mem_, &v);
     s.rhs_evals = v;
-    CVodeGetNumJacEvals(mem_, &v);
+    v = 0;
+    if (ls_) CVodeGetNumJacEvals(mem_, &v);  // no linear solver: a fixed-point iteration
     s.jacobian_evals = v;
+    v = 0;
     CVodeGetNumNonlinSolvIters(mem_, &v);
     s.nonlinear_iterations = v;
+    v = 0;
     CVodeGetNumNonlinSolvConvFails(mem_, &v);
     s.nonlinear_failures = v;
+    v = 0;
     CVodeGetNumErrTestFails(mem_, &v);
     s.error_test_failures = v;
   }
@@ -217,13 +267,21 @@ class CvodeRun {
       self->ws_.set_time(self->sys_, t);
       Mat5 K;
       detail::generalised_force(self->sys_, self->ws_, q, &K);
-      SUNMatZero(J);
-      for (int i = 0; i < 5; ++i) {
-        SM_ELEMENT_D(J, i, 5 + i) = 1.0;
-        for (int j = 0; j < 5; ++j) {
-          SM_ELEMENT_D(J, 5 + i, j) = -self->minv_[i] * K(i, j);
-          SM_ELEMENT_D(J, 5 + i, 5 + j) = -self->minv_[i] * self->G_(i, j);
+      if (SUNMatGetID(J) == SUNMATRIX_DENSE) {
+        SUNMatZero(J);
+        for (int i = 0; i < 5; ++i) {
+          SM_ELEMENT_D(J, i, 5 + i) = 1.0;
+          for (int j = 0; j < 5; ++j) {
+            SM_ELEMENT_D(J, 5 + i, j) = -self->minv_[i] * K(i, j);
+            SM_ELEMENT_D(J, 5 + i, 5 + j) = -self->minv_[i] * self->G_(i, j);
+          }
         }
+      } else {
+        detail::sun::BlockMatrix& b = detail::sun::block(J);
+        b.a = 0.0;
+        b.b = 1.0;
+        b.P.noalias() = -(self->minv_.asDiagonal() * K);
+        b.Q.noalias() = -(self->minv_.asDiagonal() * self->G_);
       }
       return 0;
     } catch (...) {
@@ -247,6 +305,7 @@ class CvodeRun {
   N_Vector y_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
+  SUNNonlinearSolver nls_ = nullptr;
   void* mem_ = nullptr;
   std::exception_ptr pending_;
   std::string last_message_;

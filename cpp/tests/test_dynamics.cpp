@@ -105,3 +105,156 @@ TEST_CASE("an exception thrown midway through CVODE propagates and leaks nothing
     CHECK_THROWS_WITH_AS(s.simulate(load, o), "load table lookup failed", std::runtime_error);
   }
 }
+
+// ------------------------------------------------------------ CVODE kernels
+
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "screwdyn/sundials_kernels.hpp"
+
+namespace {
+struct Sun {
+  SUNContext ctx = nullptr;
+  Sun() { SUNContext_Create(nullptr, &ctx); }
+  ~Sun() { SUNContext_Free(&ctx); }
+};
+
+RotorSystem paper_case() {
+  auto rb = std::make_shared<RollerBearing>(12, 6.5e-3, 6.5e-3, 39e-3, 0.0);
+  auto bb = std::make_shared<BallBearing>(13, 7.94e-3, 38.98e-3, 4.015e-3, 4.015e-3,
+                                          35.0 * kPi / 180.0, 0.0, true);
+  return RotorSystem(Rotor(2.138, 0.000441, 0.00001), 3600.0 * 2.0 * kPi / 60.0,
+                     {Support{rb, 79.5e-3}, Support{rb, -72e-3}, Support{bb, -87e-3}}, 48e-3);
+}
+}  // namespace
+
+TEST_CASE("the block Schur solver solves (I - gamma J) x = r like a dense LU") {
+  // Oracle: Eigen's full-pivoting LU of the assembled 10x10 matrix I - gamma J with
+  // J = [[0, I], [A, B]] (A, B random), through the same SUNDIALS calls CVODE makes
+  // (SUNMatCopy, SUNMatScaleAddI, SUNLinSolSetup, SUNLinSolSolve).
+  Sun s;
+  SUNMatrix J = detail::sun::new_block_matrix(s.ctx);
+  SUNMatrix M = SUNMatClone(J);
+  SUNLinearSolver ls = detail::sun::new_block_solver(s.ctx);
+  N_Vector x = detail::sun::new_vector(s.ctx), b = N_VClone(x);
+  REQUIRE((J && M && ls && x && b));
+  CHECK(SUNLinSolGetType(ls) == SUNLINEARSOLVER_DIRECT);
+  std::srand(7);
+  for (double gamma : {1e-9, 1e-7, 1e-5, 3e-4}) {
+    auto& jb = detail::sun::block(J);
+    jb.a = 0.0;
+    jb.b = 1.0;
+    jb.P = Mat5::Random() * 1e11;  // -M^-1 K scale of the paper case
+    jb.Q = Mat5::Random() * 1e2;
+    REQUIRE(SUNMatCopy(J, M) == 0);
+    REQUIRE(SUNMatScaleAddI(-gamma, M) == 0);
+    REQUIRE(SUNLinSolInitialize(ls) == 0);
+    REQUIRE(SUNLinSolSetup(ls, M) == 0);
+    Vec10 r = Vec10::Random();
+    std::copy(r.data(), r.data() + 10, N_VGetArrayPointer(b));
+    REQUIRE(SUNLinSolSolve(ls, M, x, b, 0.0) == 0);
+    Mat10 dense = Mat10::Zero();
+    dense.topRightCorner<5, 5>().setIdentity();
+    dense.bottomLeftCorner<5, 5>() = jb.P;
+    dense.bottomRightCorner<5, 5>() = jb.Q;
+    dense = Mat10::Identity() - gamma * dense;
+    const Vec10 want = dense.fullPivLu().solve(r);
+    const Vec10 got = Eigen::Map<const Vec10>(N_VGetArrayPointer(x));
+    CHECK((got - want).norm() <= 1e-12 * want.norm());
+    // the matrix-vector product of the block matrix is the dense one
+    N_Vector y = N_VClone(x);
+    REQUIRE(SUNMatMatvec(M, x, y) == 0);
+    CHECK((Eigen::Map<const Vec10>(N_VGetArrayPointer(y)) - dense * got).norm() <=
+          1e-12 * r.norm() * dense.norm());
+    N_VDestroy(y);
+  }
+  // a singular Schur complement is a recoverable setup failure, not a crash
+  auto& mb = detail::sun::block(M);
+  mb.a = 1.0;
+  mb.b = 0.0;
+  mb.P.setZero();
+  mb.Q.setZero();
+  CHECK(SUNLinSolSetup(ls, M) > 0);
+  N_VDestroy(b);
+  N_VDestroy(x);
+  SUNLinSolFree(ls);
+  SUNMatDestroy(M);
+  SUNMatDestroy(J);
+}
+
+TEST_CASE("the 10-state vector's operations") {
+  // Oracle: hand arithmetic on small integers (exact in floating point).
+  Sun s;
+  N_Vector x = detail::sun::new_vector(s.ctx), y = N_VClone(x), z = N_VClone(x),
+           w = N_VClone(x);
+  REQUIRE(N_VGetLength(x) == 10);
+  double* xd = N_VGetArrayPointer(x);
+  double* yd = N_VGetArrayPointer(y);
+  for (int i = 0; i < 10; ++i) {
+    xd[i] = i - 4.0;
+    yd[i] = 2.0;
+  }
+  N_VLinearSum(2.0, x, -1.0, y, z);
+  CHECK(N_VGetArrayPointer(z)[9] == 8.0);
+  N_VConst(0.5, w);
+  CHECK(N_VWrmsNorm(y, w) == 1.0);
+  CHECK(N_VMaxNorm(x) == 5.0);
+  CHECK(N_VMin(x) == -4.0);
+  CHECK(N_VDotProd(x, y) == 10.0);
+  CHECK(N_VL1Norm(x) == 25.0);
+  realtype c[3] = {1.0, 2.0, -1.0};
+  N_Vector X[3] = {x, y, z};
+  REQUIRE(N_VLinearCombination(3, c, X, w) == 0);  // x + 2 y - (2 x - y) = 3 y - x
+  for (int i = 0; i < 10; ++i) CHECK(N_VGetArrayPointer(w)[i] == 6.0 - (i - 4.0));
+  N_VInv(y, z);
+  CHECK(N_VGetArrayPointer(z)[3] == 0.5);
+  CHECK(N_VInvTest(x, z) == SUNFALSE);  // x[4] == 0
+  for (N_Vector v : {x, y, z, w}) N_VDestroy(v);
+}
+
+TEST_CASE("CVODE on the engine's kernels is as accurate as on SUNDIALS' serial vector and LU") {
+  // Oracle: the same integration on SUNDIALS' own N_Vector_Serial and SUNLinSol_Dense
+  // (options.sundials_dense), and a tight reference run (rtol 1e-12).  The kernels change only
+  // rounding, which changes the step sequence, so the two runs differ by about their error
+  // against the reference (relative 1e-6 over 2 ms at rtol 1e-8) and not by more.
+  const RotorSystem s = paper_case();
+  Vec5 f;
+  f << -612.24, 101.03, 255.80, 6.77, 41.67;
+  PulseLoad pulse(f, 2e-6);
+  SimulationOptions tight;
+  tight.method = Method::CvodeBdf;
+  tight.t_end = 2e-3;
+  tight.dt = 1e-6;
+  tight.rtol = 1e-12;
+  tight.atol = 1e-16;
+  const SimulationResult ref = s.simulate(pulse, tight);
+  REQUIRE(ref.ok);
+  const double scale = ref.displacement.leftCols<3>().cwiseAbs().maxCoeff();
+  auto error = [&](const SimulationResult& r) {
+    return (r.displacement - ref.displacement).leftCols<3>().cwiseAbs().maxCoeff() / scale;
+  };
+  for (Method m : {Method::CvodeBdf, Method::CvodeAdams}) {
+    for (NonlinearSolver n : {NonlinearSolver::Newton, NonlinearSolver::FixedPoint}) {
+      SimulationOptions o = tight;
+      o.method = m;
+      o.nonlinear_solver = n;
+      o.rtol = 1e-8;
+      o.atol = 1e-14;
+      const SimulationResult a = s.simulate(pulse, o);
+      o.sundials_dense = true;
+      const SimulationResult b = s.simulate(pulse, o);
+      REQUIRE((a.ok && b.ok));
+      REQUIRE(a.displacement.rows() == ref.displacement.rows());
+      REQUIRE(b.displacement.rows() == ref.displacement.rows());
+      CAPTURE(method_name(m));
+      CAPTURE(static_cast<int>(n));
+      const double ea = error(a), eb = error(b);
+      CAPTURE(ea);
+      CAPTURE(eb);
+      CHECK(eb < 1e-5);
+      CHECK(ea <= 3.0 * eb);
+      if (n == NonlinearSolver::FixedPoint) CHECK(a.stats.jacobian_evals == 0);
+      if (n == NonlinearSolver::Newton) CHECK(a.stats.jacobian_evals > 0);
+    }
+  }
+}

@@ -33,6 +33,8 @@ struct Support {
 };
 
 enum class Method { AverageAcceleration, AverageAccelerationNewton, CvodeBdf, CvodeAdams };
+// CVODE's corrector iteration: Auto is Newton for BDF and fixed-point (functional) for Adams.
+enum class NonlinearSolver { Auto, Newton, FixedPoint };
 Method parse_method(const std::string& name);
 std::string method_name(Method m);
 
@@ -48,6 +50,10 @@ struct SimulationOptions {
   int record_every = 1;      // keep every k-th step (average acceleration)
   long max_steps = 0;        // 0: unlimited (CVODE: internal steps; AA: time steps)
   int max_order = 0;         // CVODE maximum method order, 0: CVODE's default (5 BDF, 12 Adams)
+  NonlinearSolver nonlinear_solver = NonlinearSolver::Auto;  // CVODE corrector iteration
+  // CVODE: SUNDIALS' serial vector and dense LU instead of the engine's 10-state kernels
+  // (a reference for tests; slower)
+  bool sundials_dense = false;
   double wall_time_limit = 0.0;     // s, 0: unlimited
   double max_deflection_ratio = 0.02;  // element deflection / element diameter that means divergence
   Vec5 q0 = Vec5::Zero();

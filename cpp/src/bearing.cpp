@@ -304,6 +304,8 @@ void BallBearing::evaluate(const Vec5& d, const ElementTrig& t, Vec5& load,
   // gu = [0, 0, 1, r s, -r c] (d u / d disp) and gv = [c, s, 0, 0, 0] (d v / d disp).
   Mat5 k = Mat5::Zero();
   const int sets = n_sets();
+  // below this squared distance sqrt(u^2 + v^2) - A is negative whatever the rounding
+  const double a2_clear = A_ * A_ * (1.0 - 1e-12);
   for (int j = 0; j < n_; ++j) {
     const double dz = z + rj_ * (th * s[j] - ph * c[j]);  // eq (26)
     const double dr = x * c[j] + y * s[j] - rc_;         // eq (27)
@@ -311,12 +313,15 @@ void BallBearing::evaluate(const Vec5& d, const ElementTrig& t, Vec5& load,
       const double u = (set == 0 ? As_ : -As_) + dz;
       if (!contact_side_ok(set, u)) continue;
       const double v = Ac_ + dr;
-      const double aj = std::sqrt(u * u + v * v);  // eq (25)
-      const double delta = aj - A_;                // eq (24)
+      const double r2 = u * u + v * v;
+      if (r2 < a2_clear) continue;  // certainly no contact: skip the square root
+      const double aj = std::sqrt(r2);  // eq (25)
+      const double delta = aj - A_;     // eq (24)
       if (delta <= 0.0) continue;
       const double root = std::sqrt(delta);
       const double q = K_ * delta * root;  // eq (20), n = 3/2
-      const double nu = u / aj, nv = v / aj;  // sin(alpha_j), cos(alpha_j), eq (29)
+      const double inv_aj = 1.0 / aj;
+      const double nu = u * inv_aj, nv = v * inv_aj;  // sin(alpha_j), cos(alpha_j), eq (29)
       const double fu = q * nu, fv = q * nv;
       fx -= fv * c[j];                // eq (30)
       fy -= fv * s[j];                // eq (31)
@@ -325,7 +330,7 @@ void BallBearing::evaluate(const Vec5& d, const ElementTrig& t, Vec5& load,
       my += rj_ * fu * c[j];          // eq (34)
       if (stiffness) {
         const double dq = 1.5 * K_ * root;
-        const double qa = q / aj;
+        const double qa = q * inv_aj;
         const double huu = dq * nu * nu + qa * (1.0 - nu * nu);
         const double huv = (dq - qa) * nu * nv;
         const double hvv = dq * nv * nv + qa * (1.0 - nv * nv);

@@ -82,15 +82,28 @@ Vec5 RotorSystem::external_force(const Vec5& f) const {
 }
 
 void detail::Workspace::init(const RotorSystem& s) {
-  trig.resize(s.supports().size());
-  local.assign(s.supports().size(), Vec5::Zero());
+  const auto& sup = s.supports();
+  trig.resize(sup.size());
+  local.assign(sup.size(), Vec5::Zero());
+  same_as.assign(sup.size(), -1);
+  for (std::size_t k = 0; k < sup.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (same_as[j] < 0 && sup[j].bearing == sup[k].bearing &&
+          sup[j].cage_angle0 == sup[k].cage_angle0) {
+        same_as[k] = static_cast<int>(j);
+        break;
+      }
   time = std::nan("");
 }
 
 void detail::Workspace::set_time(const RotorSystem& s, double t) {
   if (t == time) return;
-  for (std::size_t k = 0; k < trig.size(); ++k)
-    s.supports()[k].bearing->element_trig(s.cage_angle(static_cast<int>(k), t), trig[k]);
+  for (std::size_t k = 0; k < trig.size(); ++k) {
+    if (same_as[k] >= 0)
+      trig[k] = trig[static_cast<std::size_t>(same_as[k])];
+    else
+      s.supports()[k].bearing->element_trig(s.cage_angle(static_cast<int>(k), t), trig[k]);
+  }
   time = t;
 }
 

@@ -1,6 +1,5 @@
 #include "screwdyn/sundials_kernels.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <new>
@@ -275,8 +274,35 @@ int m_space(SUNMatrix, long* lrw, long* liw) {
 
 // ------------------------------------------------------------------ Schur complement solver
 
+// Gauss-Jordan elimination with partial pivoting; false on a zero or non-finite pivot.
+bool invert5(Mat5 a, Mat5& inv) {
+  inv.setIdentity();
+  for (int c = 0; c < 5; ++c) {
+    int p = c;
+    for (int r = c + 1; r < 5; ++r)
+      if (std::abs(a(r, c)) > std::abs(a(p, c))) p = r;
+    const double pivot = a(p, c);
+    if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
+    if (p != c) {
+      a.row(p).swap(a.row(c));
+      inv.row(p).swap(inv.row(c));
+    }
+    const double s = 1.0 / pivot;
+    a.row(c) *= s;
+    inv.row(c) *= s;
+    for (int r = 0; r < 5; ++r) {
+      if (r == c) continue;
+      const double f = a(r, c);
+      if (f == 0.0) continue;
+      a.row(r) -= f * a.row(c);
+      inv.row(r) -= f * inv.row(c);
+    }
+  }
+  return inv.allFinite();
+}
+
 struct SolverContent {
-  Eigen::PartialPivLU<Mat5> lu{5};
+  Mat5 inverse = Mat5::Identity();  // of the Schur complement: a solve is one product
   double a = 1.0, b = 0.0;
   sunindextype last_flag = 0;
 };
@@ -296,14 +322,10 @@ int ls_setup(SUNLinearSolver s, SUNMatrix A) {
     return SUNLS_LUFACT_FAIL;
   }
   const Mat5 schur = m.Q - (m.b / m.a) * m.P;
-  c.lu.compute(schur);
-  // a zero (or non-finite) pivot: report it like the dense LU, a recoverable failure
-  const auto& lu = c.lu.matrixLU();
-  for (int i = 0; i < 5; ++i)
-    if (!(std::abs(lu(i, i)) > 0.0) || !std::isfinite(lu(i, i))) {
-      c.last_flag = 2 + i;
-      return SUNLS_LUFACT_FAIL;
-    }
+  if (!invert5(schur, c.inverse)) {
+    c.last_flag = 2;
+    return SUNLS_LUFACT_FAIL;  // a singular Newton matrix: recoverable, as for the dense LU
+  }
   c.a = m.a;
   c.b = m.b;
   c.last_flag = SUNLS_SUCCESS;
@@ -313,7 +335,7 @@ int ls_solve(SUNLinearSolver s, SUNMatrix A, N_Vector x, N_Vector rhs, realtype)
   SolverContent& c = *S(s);
   const BlockMatrix& m = *B(A);
   const Eigen::Map<const Vec5> r1(D(rhs)), r2(D(rhs) + 5);
-  const Vec5 x2 = c.lu.solve(Vec5(r2 - m.P * r1 / c.a));
+  const Vec5 x2 = c.inverse * (r2 - m.P * (r1 / c.a));
   const Vec5 x1 = (r1 - c.b * x2) / c.a;
   Eigen::Map<Vec5>(D(x)) = x1;
   Eigen::Map<Vec5>(D(x) + 5) = x2;

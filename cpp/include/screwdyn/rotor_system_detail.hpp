@@ -29,6 +29,9 @@ inline Mat5 station_congruence(double z, const Mat5& k) {
 
 struct Workspace {
   std::vector<ElementTrig> trig;
+  // same_as[k] = an earlier support with the same bearing and cage angle (its trig is reused)
+  // or -1
+  std::vector<int> same_as;
   std::vector<Vec5> local;
   double time = 0.0;
   void init(const RotorSystem& s);

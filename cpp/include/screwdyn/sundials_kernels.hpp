@@ -6,7 +6,8 @@
 //  * a block matrix M = [[a I, b I], [P, Q]] (5x5 blocks, a and b scalars), the shape of both
 //    the Jacobian J = [[0, I], [-M^-1 K, -M^-1 G]] and of CVODE's Newton matrix I - gamma J;
 //  * a direct linear solver for that matrix by the Schur complement on the second block row:
-//    (Q - (b/a) P) x2 = r2 - P r1 / a, x1 = (r1 - b x2) / a, with a 5x5 LU.
+//    (Q - (b/a) P) x2 = r2 - P r1 / a, x1 = (r1 - b x2) / a; the 5x5 Schur complement is
+//    inverted (Gauss-Jordan, partial pivoting) at each setup, so a solve is two 5x5 products.
 // All callbacks are noexcept and report failures through SUNDIALS return codes.  Objects are
 // created by the functions below and freed with N_VDestroy / SUNMatDestroy / SUNLinSolFree.
 #pragma once

@@ -159,7 +159,7 @@ void bind_rotor_system(py::module_& m) {
           [](const RotorSystem& s, const Load& load, const std::string& method, double t_end,
              double dt, double rtol, double atol, double tol, double tol_floor,
              int max_iterations, int record_every, long max_steps, double wall_time_limit,
-             double max_deflection_ratio, int max_order,
+             double max_deflection_ratio, int max_order, const std::string& nonlinear_solver,
              const Eigen::Ref<const Eigen::VectorXd>& q0,
              const Eigen::Ref<const Eigen::VectorXd>& v0, py::object progress) {
             SimulationOptions o;
@@ -179,6 +179,7 @@ void bind_rotor_system(py::module_& m) {
               throw InvalidArgument("max_order must be non-negative, got " +
                                     std::to_string(max_order));
             o.max_order = max_order;
+            o.nonlinear_solver = parse_nonlinear_solver(nonlinear_solver);
             o.q0 = vec5(q0, "initial_displacement");
             o.v0 = vec5(v0, "initial_velocity");
             bool python_error = false;
@@ -225,6 +226,7 @@ void bind_rotor_system(py::module_& m) {
           py::arg("load"), py::arg("method"), py::arg("t_end"), py::arg("dt"), py::arg("rtol"),
           py::arg("atol"), py::arg("tol"), py::arg("tol_floor"), py::arg("max_iterations"),
           py::arg("record_every"), py::arg("max_steps"), py::arg("wall_time_limit"),
-          py::arg("max_deflection_ratio"), py::arg("max_order"), py::arg("initial_displacement"),
+          py::arg("max_deflection_ratio"), py::arg("max_order"), py::arg("nonlinear_solver"),
+          py::arg("initial_displacement"),
           py::arg("initial_velocity"), py::arg("progress") = py::none());
 }

@@ -36,6 +36,7 @@ LinearSupport = _core.LinearSupport
 SumLoad = _core.SumLoad
 
 METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
+NONLINEAR_SOLVERS = ("auto", "newton", "fixed-point")
 
 
 def _vec5(value: Any, name: str) -> np.ndarray:
@@ -352,6 +353,7 @@ class RotorSystem:
                  tol: float = 1e-3, *, tol_floor: float = 1e-15, max_iterations: int = 50,
                  record_every: int = 1, max_steps: int = 0, wall_time_limit: float = 0.0,
                  max_deflection_ratio: float = 0.02, max_order: int = 0,
+                 nonlinear_solver: str = "auto",
                  initial_displacement: Sequence[float] | None = None,
                  initial_velocity: Sequence[float] | None = None,
                  progress: Callable[[float], Any] | None = None) -> Run:
@@ -381,6 +383,12 @@ class RotorSystem:
             An element deflection beyond this fraction of its diameter is divergence.
         max_order : int
             CVODE's maximum order (0: its default, 5 for BDF and 12 for Adams).
+        nonlinear_solver : str
+            CVODE's corrector iteration: ``"newton"`` (on the analytic Jacobian),
+            ``"fixed-point"`` (functional iteration, no Jacobian) or ``"auto"`` (default):
+            Newton for cvode-bdf, fixed-point for cvode-adams, CVODE's pairings for stiff and
+            non-stiff problems.  On the paper case the Hertzian contact onsets, not stiffness,
+            limit the step, and either iteration converges in about one pass.
         initial_displacement, initial_velocity : 5-vectors, optional
             Initial state (eq 45: zero by default).
         progress : callable, optional
@@ -394,6 +402,9 @@ class RotorSystem:
         """
         if method not in METHODS:
             raise ValueError(f"method must be one of {', '.join(METHODS)}; got {method!r}")
+        if nonlinear_solver not in NONLINEAR_SOLVERS:
+            raise ValueError(f"nonlinear_solver must be one of {', '.join(NONLINEAR_SOLVERS)}; "
+                             f"got {nonlinear_solver!r}")
         if not isinstance(load, _core.Load):
             load = ConstantLoad(load)
         q0 = np.zeros(5) if initial_displacement is None else _vec5(initial_displacement,
@@ -412,7 +423,7 @@ class RotorSystem:
             int(record_every), int(max_steps),
             _scalar(wall_time_limit, "wall_time_limit", non_negative=True),
             _scalar(max_deflection_ratio, "max_deflection_ratio", positive=True), int(max_order),
-            q0, v0, progress)
+            nonlinear_solver, q0, v0, progress)
         run = Run(time=out["time"], displacement=out["displacement"], velocity=out["velocity"],
                   bearing_loads=out["bearing_loads"], stats=dict(out["stats"]),
                   support_positions=self.support_positions, support_names=self.names,

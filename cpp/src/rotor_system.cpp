@@ -26,6 +26,14 @@ Method parse_method(const std::string& name) {
       "'cvode-bdf', 'cvode-adams', got '" + name + "'");
 }
 
+NonlinearSolver parse_nonlinear_solver(const std::string& name) {
+  if (name == "auto") return NonlinearSolver::Auto;
+  if (name == "newton") return NonlinearSolver::Newton;
+  if (name == "fixed-point") return NonlinearSolver::FixedPoint;
+  throw InvalidArgument("nonlinear_solver must be one of 'auto', 'newton', 'fixed-point', got '" +
+                        name + "'");
+}
+
 std::string method_name(Method m) {
   switch (m) {
     case Method::AverageAcceleration: return "average-acceleration";

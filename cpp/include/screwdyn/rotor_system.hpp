@@ -35,6 +35,7 @@ struct Support {
 enum class Method { AverageAcceleration, AverageAccelerationNewton, CvodeBdf, CvodeAdams };
 // CVODE's corrector iteration: Auto is Newton for BDF and fixed-point (functional) for Adams.
 enum class NonlinearSolver { Auto, Newton, FixedPoint };
+NonlinearSolver parse_nonlinear_solver(const std::string& name);  // "auto", "newton", "fixed-point"
 Method parse_method(const std::string& name);
 std::string method_name(Method m);
 

@@ -36,7 +36,7 @@ LinearSupport = _core.LinearSupport
 SumLoad = _core.SumLoad
 
 METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
-NONLINEAR_SOLVERS = ("auto", "newton", "fixed-point")
+NONLINEAR_SOLVERS = ("newton", "fixed-point")
 
 
 def _vec5(value: Any, name: str) -> np.ndarray:
@@ -353,7 +353,7 @@ class RotorSystem:
                  tol: float = 1e-3, *, tol_floor: float = 1e-15, max_iterations: int = 50,
                  record_every: int = 1, max_steps: int = 0, wall_time_limit: float = 0.0,
                  max_deflection_ratio: float = 0.02, max_order: int = 0,
-                 nonlinear_solver: str = "auto",
+                 nonlinear_solver: str = "newton",
                  initial_displacement: Sequence[float] | None = None,
                  initial_velocity: Sequence[float] | None = None,
                  progress: Callable[[float], Any] | None = None) -> Run:
@@ -384,11 +384,10 @@ class RotorSystem:
         max_order : int
             CVODE's maximum order (0: its default, 5 for BDF and 12 for Adams).
         nonlinear_solver : str
-            CVODE's corrector iteration: ``"newton"`` (on the analytic Jacobian),
-            ``"fixed-point"`` (functional iteration, no Jacobian) or ``"auto"`` (default):
-            Newton for cvode-bdf, fixed-point for cvode-adams, CVODE's pairings for stiff and
-            non-stiff problems.  On the paper case the Hertzian contact onsets, not stiffness,
-            limit the step, and either iteration converges in about one pass.
+            CVODE's corrector iteration: ``"newton"`` (default, on the analytic Jacobian) or
+            ``"fixed-point"`` (functional iteration, no Jacobian; for non-stiff problems only).
+            On the paper case the Hertzian contact onsets, not stiffness, limit the step and
+            both converge; Newton needs fewer right-hand-side evaluations.
         initial_displacement, initial_velocity : 5-vectors, optional
             Initial state (eq 45: zero by default).
         progress : callable, optional

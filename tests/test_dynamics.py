@@ -191,22 +191,22 @@ def test_cvode_and_average_acceleration_agree_on_paper_case() -> None:
 
 @pytest.mark.parametrize("method", ["cvode-bdf", "cvode-adams"])
 def test_cvode_nonlinear_solvers_agree_to_tolerance(method: str) -> None:
-    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- Newton and fixed-point correctors
-    # (auto: Newton for BDF, fixed-point for Adams) each reach the accuracy rtol 1e-8 gives
-    # (relative 1e-5 over 2 ms), and only Newton evaluates Jacobians.
+    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- Newton (the default) and fixed-point
+    # correctors each reach the accuracy rtol 1e-8 gives (relative 1e-5 over 2 ms), and only
+    # Newton evaluates Jacobians.
     s = cases.paper1997_system()
     load = cases.paper1997_impulse()
     ref = s.simulate(load, t_end=2e-3, dt=1e-6, method="cvode-bdf", rtol=1e-12, atol=1e-16)
     peak = np.abs(ref.displacement[:, :3]).max()
     runs = {n: s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14,
-                          nonlinear_solver=n) for n in ("auto", "newton", "fixed-point")}
+                          nonlinear_solver=n) for n in ("newton", "fixed-point")}
     for run in runs.values():
         assert np.abs(run.displacement[:, :3] - ref.displacement[:, :3]).max() < 1e-5 * peak
     assert runs["newton"].stats["jacobian_evals"] > 0
     assert runs["fixed-point"].stats["jacobian_evals"] == 0
-    default = "newton" if method == "cvode-bdf" else "fixed-point"
-    same = {k: v for k, v in runs[default].stats.items() if k != "wall_time"}
-    assert {k: v for k, v in runs["auto"].stats.items() if k != "wall_time"} == same
+    default = s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14)
+    same = {k: v for k, v in runs["newton"].stats.items() if k != "wall_time"}
+    assert {k: v for k, v in default.stats.items() if k != "wall_time"} == same
 
 
 def test_natural_frequencies_agree_with_fft_of_free_response() -> None:

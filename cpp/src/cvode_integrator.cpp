@@ -8,9 +8,9 @@
 // By default the vector, the Jacobian and the Newton linear solver are the engine's own
 // 10-state kernels (sundials_kernels.hpp): on a problem this small CVODE's time goes into
 // vector operations and a dense LU, and the Schur complement of the block structure solves
-// the 10x10 Newton system with one 5x5 LU.  BDF corrects with Newton's method, Adams with a
-// fixed-point (functional) iteration, CVODE's pairing for non-stiff problems (the bearing
-// stiffness limits nothing at the steps the Hertzian contact onsets force on the error test).
+// the 10x10 Newton system with one 5x5 LU.  The corrector is Newton's method by default; a
+// fixed-point (functional) iteration is an option (the bearing stiffness limits nothing at the
+// steps the Hertzian contact onsets force on the error test, so both converge).
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -30,6 +30,10 @@
 #include "screwdyn/sundials_kernels.hpp"
 
 namespace screwdyn {
+
+namespace {
+constexpr double kNewtonConvCoef = 0.5;
+}  // namespace
 
 class CvodeRun {
  public:
@@ -126,10 +130,7 @@ class CvodeRun {
       y_ = detail::sun::new_vector(ctx_);
       if (!y_) throw std::runtime_error("allocating the state vector failed");
     }
-    const bool fixed_point =
-        o.nonlinear_solver == NonlinearSolver::FixedPoint ||
-        (o.nonlinear_solver == NonlinearSolver::Auto && o.method == Method::CvodeAdams);
-    if (fixed_point) {
+    if (o.nonlinear_solver == NonlinearSolver::FixedPoint) {
       nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
       if (!nls_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
     } else if (o.sundials_dense) {
@@ -153,6 +154,11 @@ class CvodeRun {
     } else {
       check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
       check(CVodeSetJacFn(mem_, &CvodeRun::jac), "CVodeSetJacFn");
+      // Newton on the analytic Jacobian converges in about one iteration at the steps the
+      // contact onsets force; a looser corrector test than CVODE's 0.1 saves ~15% of the RHS
+      // evaluations with no change of the error against a tight reference (rtol 1e-6..1e-10,
+      // BDF and Adams, docs/theory.md).  The fixed-point iteration keeps CVODE's default.
+      check(CVodeSetNonlinConvCoef(mem_, kNewtonConvCoef), "CVodeSetNonlinConvCoef");
     }
     check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
           "CVodeSetMaxNumSteps");

@@ -27,10 +27,9 @@ Method parse_method(const std::string& name) {
 }
 
 NonlinearSolver parse_nonlinear_solver(const std::string& name) {
-  if (name == "auto") return NonlinearSolver::Auto;
   if (name == "newton") return NonlinearSolver::Newton;
   if (name == "fixed-point") return NonlinearSolver::FixedPoint;
-  throw InvalidArgument("nonlinear_solver must be one of 'auto', 'newton', 'fixed-point', got '" +
+  throw InvalidArgument("nonlinear_solver must be one of 'newton', 'fixed-point', got '" +
                         name + "'");
 }
 

@@ -33,9 +33,9 @@ struct Support {
 };
 
 enum class Method { AverageAcceleration, AverageAccelerationNewton, CvodeBdf, CvodeAdams };
-// CVODE's corrector iteration: Auto is Newton for BDF and fixed-point (functional) for Adams.
-enum class NonlinearSolver { Auto, Newton, FixedPoint };
-NonlinearSolver parse_nonlinear_solver(const std::string& name);  // "auto", "newton", "fixed-point"
+// CVODE's corrector iteration: Newton on the analytic Jacobian, or fixed-point (functional).
+enum class NonlinearSolver { Newton, FixedPoint };
+NonlinearSolver parse_nonlinear_solver(const std::string& name);  // "newton", "fixed-point"
 Method parse_method(const std::string& name);
 std::string method_name(Method m);
 
@@ -51,7 +51,7 @@ struct SimulationOptions {
   int record_every = 1;      // keep every k-th step (average acceleration)
   long max_steps = 0;        // 0: unlimited (CVODE: internal steps; AA: time steps)
   int max_order = 0;         // CVODE maximum method order, 0: CVODE's default (5 BDF, 12 Adams)
-  NonlinearSolver nonlinear_solver = NonlinearSolver::Auto;  // CVODE corrector iteration
+  NonlinearSolver nonlinear_solver = NonlinearSolver::Newton;  // CVODE corrector iteration
   // CVODE: SUNDIALS' serial vector and dense LU instead of the engine's 10-state kernels
   // (a reference for tests; slower)
   bool sundials_dense = false;

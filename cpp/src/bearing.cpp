@@ -197,7 +197,7 @@ void RollerBearing::evaluate(const Vec5& d, const ElementTrig& t, Vec5& load,
   for (int j = 0; j < n_; ++j) {
     const double delta = x * c[j] + y * s[j] - rc_;  // eq (37)
     if (delta <= 0.0) continue;
-    const double root9 = std::pow(delta, 1.0 / 9.0);  // delta^(1/9); glibc pow beats two cbrt
+    const double root9 = hertz::root9(delta);         // delta^(1/9)
     const double q = K_ * delta * root9;              // eq (20), n = 10/9
     fx -= q * c[j];                                    // eq (38)
     fy -= q * s[j];                                    // eq (39)

@@ -82,3 +82,23 @@ TEST_CASE("bad input throws InvalidArgument naming the argument") {
   bad[2] = std::nan("");
   CHECK_THROWS_AS(qj205().loads(bad, 0.0), InvalidArgument);
 }
+
+TEST_CASE("root9 is x^(1/9) to within a few ulp") {
+  // Oracle: long-double powl(x, 1/9) (64-bit mantissa) over 1e-300..1e300 and the
+  // deflection range 1e-12..1e-2 m, plus the exact powers 2^(9j) and the fall-backs.
+  double worst = 0.0;
+  std::uint64_t state = 12345;
+  for (int i = 0; i < 200000; ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
+    for (double lg : {-300.0 + 600.0 * u, -12.0 + 10.0 * u}) {
+      const double x = std::pow(10.0, lg);
+      const long double exact = powl(static_cast<long double>(x), 1.0L / 9.0L);
+      worst = std::max(worst, static_cast<double>(fabsl((hertz::root9(x) - exact) / exact)));
+    }
+  }
+  CHECK(worst < 2.5 * 2.220446049250313e-16);
+  for (int j = -30; j <= 30; ++j) CHECK(hertz::root9(std::ldexp(1.0, 9 * j)) == std::ldexp(1.0, j));
+  CHECK(hertz::root9(1e-310) == std::pow(1e-310, 1.0 / 9.0));  // subnormal: std::pow
+  CHECK(hertz::root9(0.0) == 0.0);
+}

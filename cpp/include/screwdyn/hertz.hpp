@@ -5,7 +5,44 @@
 // the combined constant of two contacts in series.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
 namespace screwdyn::hertz {
+
+// x^(1/9) for x > 0, the root of the roller law Q = K delta^(10/9) (the hot spot of a run):
+// exponent split e = 9k + r, a degree-4 fit of m^(1/9) on the mantissa m in [1, 2) (relative
+// error 1.3e-5) and two Newton steps on y^9 = m; within 2.1 ulp of the exact root (std::pow
+// with the rounded exponent 1.0/9.0 is within 1.2 ulp for x in [1e-12, 1e-2] and 20 ulp off
+// near 1e-300), at half its cost.  std::pow outside the range of normal numbers.
+inline double root9(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const int e = static_cast<int>(b >> 52) - 1023;
+  if (e < -1000 || e > 1000) return std::pow(x, 1.0 / 9.0);  // also x <= 0, inf, nan
+  b = (b & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull;
+  double m;
+  std::memcpy(&m, &b, sizeof m);
+  const int k = e >= 0 ? e / 9 : -((8 - e) / 9);
+  const int r = e - 9 * k;  // 0..8
+  static constexpr double two_r9[9] = {1.0,                1.080059738892306,  1.1665290395761165,
+                                       1.2599210498948732, 1.360790000174377,  1.4697344922755988,
+                                       1.5874010519681994, 1.7144879657061456, 1.8517494245745807};
+  const double t = m - 1.5;
+  double y = 1.04608141252547 +
+             t * (0.07744794379172786 +
+                  t * (-0.02291739124917342 +
+                       t * (0.010358249297533588 + t * -0.005127993556928344)));
+  for (int i = 0; i < 2; ++i) {
+    const double y2 = y * y, y4 = y2 * y2, y8 = y4 * y4;
+    y = (8.0 * y + m / y8) * (1.0 / 9.0);
+  }
+  const std::uint64_t sb = static_cast<std::uint64_t>(k + 1023) << 52;
+  double s;
+  std::memcpy(&s, &sb, sizeof s);
+  return y * (s * two_r9[r]);
+}
 
 // Complete elliptic integrals of the first and second kind, K(m) and E(m), with parameter
 // m = k^2 in [0, 1), by the arithmetic-geometric mean (accurate to machine precision).

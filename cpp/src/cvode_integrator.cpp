@@ -31,10 +31,6 @@
 
 namespace screwdyn {
 
-namespace {
-constexpr double kNewtonConvCoef = 0.5;
-}  // namespace
-
 class CvodeRun {
  public:
   CvodeRun(const RotorSystem& sys, const Load& load, const SimulationOptions& o)
@@ -154,11 +150,6 @@ class CvodeRun {
     } else {
       check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
       check(CVodeSetJacFn(mem_, &CvodeRun::jac), "CVodeSetJacFn");
-      // Newton on the analytic Jacobian converges in about one iteration at the steps the
-      // contact onsets force; a looser corrector test than CVODE's 0.1 saves ~15% of the RHS
-      // evaluations with no change of the error against a tight reference (rtol 1e-6..1e-10,
-      // BDF and Adams, docs/theory.md).  The fixed-point iteration keeps CVODE's default.
-      check(CVodeSetNonlinConvCoef(mem_, kNewtonConvCoef), "CVodeSetNonlinConvCoef");
     }
     check(CVodeSetMaxNumSteps(mem_, o.max_steps > 0 ? o.max_steps : 1000000000L),
           "CVodeSetMaxNumSteps");

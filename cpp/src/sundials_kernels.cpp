@@ -369,6 +369,7 @@ N_Vector new_vector(SUNContext ctx) {
   o->nvspace = v_space;
   o->nvgetarraypointer = v_data;
   o->nvgetlength = v_length;
+  o->nvgetlocallength = v_length;
   o->nvlinearsum = v_linearsum;
   o->nvconst = v_const;
   o->nvprod = v_prod;

@@ -188,6 +188,8 @@ TEST_CASE("the 10-state vector's operations") {
   N_Vector x = detail::sun::new_vector(s.ctx), y = N_VClone(x), z = N_VClone(x),
            w = N_VClone(x);
   REQUIRE(N_VGetLength(x) == 10);
+  REQUIRE(N_VGetLocalLength(x) == 10);
+  CHECK(N_VGetVectorID(x) == SUNDIALS_NVEC_CUSTOM);
   double* xd = N_VGetArrayPointer(x);
   double* yd = N_VGetArrayPointer(y);
   for (int i = 0; i < 10; ++i) {

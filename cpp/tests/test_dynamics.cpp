@@ -188,7 +188,10 @@ TEST_CASE("the 10-state vector's operations") {
   N_Vector x = detail::sun::new_vector(s.ctx), y = N_VClone(x), z = N_VClone(x),
            w = N_VClone(x);
   REQUIRE(N_VGetLength(x) == 10);
-  REQUIRE(N_VGetLocalLength(x) == 10);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  REQUIRE(N_VGetLocalLength(x) == 10);  // deprecated in SUNDIALS 6, still called by some modules
+#pragma GCC diagnostic pop
   CHECK(N_VGetVectorID(x) == SUNDIALS_NVEC_CUSTOM);
   double* xd = N_VGetArrayPointer(x);
   double* yd = N_VGetArrayPointer(y);

@@ -291,7 +291,7 @@ class Bench:
     # ------------------------------------------------------------------ (c)
     def scaling(self) -> None:
         a = self.args
-        spans = (0.01, 0.02, 0.04, 0.08) if not a.quick else (0.005, 0.01, 0.02)
+        spans = (0.02, 0.04, 0.08, 0.16) if not a.quick else (0.005, 0.01, 0.02)
         rows = []
         xs, ys = [], []
         for t_end in spans:
@@ -317,7 +317,7 @@ class Bench:
             f"(max relative residual {res_t:.1%}).",
             "",
         ])
-        span = 0.01 if not a.quick else 0.004
+        span = 0.04 if not a.quick else 0.004
         rb0 = screwdyn.bearings.nu205()
         bb0 = screwdyn.bearings.qj205()
         z = [79.5e-3, -72e-3, -87e-3]

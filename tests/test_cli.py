@@ -288,3 +288,12 @@ def test_ctrl_c_exits_130_and_leaves_no_results_file(tmp_path: Path) -> None:
     assert proc.returncode == 130, err
     assert "interrupted" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_python_dash_m_screwdyn_is_the_command_line() -> None:
+    # Oracle: the console script's own help text -- `python -m screwdyn` runs the same parser.
+    args = [sys.executable, *(["-P"] if sys.version_info >= (3, 11) else []), "-m", "screwdyn"]
+    proc = subprocess.run([*args, "--help"], capture_output=True, text=True, env=CHILD_ENV,
+                          timeout=120)
+    assert proc.returncode == 0
+    assert proc.stdout == run_cli("--help").stdout

@@ -21,5 +21,6 @@ cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREWDYN_TESTS=O
 cmake --build build/ctest -j "$jobs"
 valgrind --quiet --error-exitcode=3 --leak-check=full --show-leak-kinds=definite,indirect,possible \
   --errors-for-leak-kinds=definite,indirect,possible ./build/ctest/screwdyn_tests \
-  --test-case-exclude="loads against a brute-force*"  # ~1 min under memcheck; ASan runs it
+  --test-case-exclude="loads against a brute-force*,grouped and line-by-line loads agree on other*"
+# (the two excluded cases are long loops of the same code, ~2 min under memcheck; ASan runs them)
 echo "valgrind: 0 errors, 0 leaks"

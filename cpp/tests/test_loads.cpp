@@ -247,3 +247,44 @@ TEST_CASE("loads against a brute-force midpoint rule with pointwise chamber labe
     CHECK(err[1] < 2e-4);
   }
 }
+
+TEST_CASE("grouped and line-by-line loads agree on other rotors, resolutions and grids") {
+  // Oracle: the line-by-line reference again, over a spread of valid inputs -- lobe
+  // combinations from 3/4 to 6/8, circular and elliptic-arc lobes, coarse and finer tables,
+  // all three partition rules, odd angle counts: finite loads, equal to 1e-12 of the largest.
+  struct Mode {
+    bool interpolate, line_of_centres;
+  };
+  int cases = 0;
+  for (const auto lobes : {std::pair<int, int>{3, 4}, std::pair<int, int>{4, 6},
+                           std::pair<int, int>{5, 7}, std::pair<int, int>{6, 8}})
+    for (const double aspect : {1.0, 1.3})
+      for (const int points : {40, 100})
+        for (const Mode mode : {Mode{true, false}, Mode{false, false}, Mode{true, true}}) {
+          const double A = 0.036;
+          const auto g = generate_symmetric_circular(lobes.first, lobes.second, A, -1.0, points,
+                                                     aspect);
+          const Compressor c(
+              SealLine::from_meshing(g.male, g.female, MeshGeometry{lobes.first, lobes.second, A}),
+              0.096, 3.7385, 427 * kPi / 180, 488 * kPi / 180, 310e3, 1048e3, 1.4,
+              0.5 * kPi / 180, mode.interpolate, mode.line_of_centres);
+          const int na = 7 + points % 5;
+          const auto a = c.loads(na);
+          const auto b = c.loads(na, Derivative::Central, 0, true);
+          const double scale =
+              std::max(a.male.cwiseAbs().maxCoeff(), a.female.cwiseAbs().maxCoeff());
+          CAPTURE(lobes.first);
+          CAPTURE(lobes.second);
+          CAPTURE(aspect);
+          CAPTURE(points);
+          CAPTURE(mode.interpolate);
+          CAPTURE(mode.line_of_centres);
+          CHECK(a.male.allFinite());
+          CHECK(a.female.allFinite());
+          CHECK(scale > 0.0);
+          CHECK((a.male - b.male).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+          CHECK((a.female - b.female).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+          ++cases;
+        }
+  CHECK(cases == 48);
+}

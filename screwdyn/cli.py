@@ -126,13 +126,18 @@ def cmd_sweep(args: argparse.Namespace) -> int:
                f"({cached} from earlier runs), {len(res.failed)} failed")
     for c in res.failed:
         print(f"screwdyn: case {c.params} failed: {c.error}", file=sys.stderr)
-    if len(vary) == 1:
-        (name, values), = vary.items()
-        curves = {m: res.column(m) for m in ("f_x", "f_z", "f_phi_1") if m in res.metric_names}
-        if curves:
-            plotting.plot_parameter_study(values, curves, xlabel=name,
-                                          path=out / "sweep_frequencies.png",
-                                          title=f"dominant frequencies against {name}")
+    freqs = [m for m in ("f_x", "f_z", "f_phi_1") if m in res.metric_names]
+    axes = res.parameters
+    if len(axes) == 1 and freqs:
+        (name, values), = axes.items()
+        plotting.plot_parameter_study(values, {m: res.column(m) for m in freqs}, xlabel=name,
+                                      path=out / "sweep_frequencies.png",
+                                      title=f"dominant frequencies against {name}")
+    elif len(axes) == 2 and freqs:
+        (xname, xs), (yname, ys) = axes.items()
+        plotting.plot_sweep_map(xs, ys, {m: res.grid(m) for m in freqs}, xlabel=xname,
+                                ylabel=yname, path=out / "sweep_frequencies.png",
+                                title="dominant frequencies")
     return EXIT_FAILED if res.failed else EXIT_OK
 
 

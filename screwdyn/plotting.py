@@ -23,6 +23,7 @@ __all__ = [
     "plot_pv",
     "plot_response",
     "plot_spectrum",
+    "plot_sweep_map",
     "spectrum",
 ]
 
@@ -302,4 +303,46 @@ def plot_parameter_study(values: Any, frequencies: Mapping[str, Any], *, xlabel:
     ax.legend(fontsize=8)
     if title:
         ax.set_title(title)
+    return _finish(fig, path)
+
+
+def plot_sweep_map(xvalues: Any, yvalues: Any, maps: Mapping[str, Any], *, xlabel: str,
+                   ylabel: str, unit: str = "Hz", path: str | os.PathLike[str] | None = None,
+                   title: str | None = None) -> Any:
+    """Metrics over a two-parameter sweep: one colour map per metric.
+
+    ``maps[name]`` has shape ``(len(xvalues), len(yvalues))`` (the sweep grid, first
+    parameter first, as :meth:`screwdyn.sweep.SweepResult.grid` returns it).  The cells are
+    the grid's cases in order (uneven parameter values are fine), labelled with their values;
+    cells of failed cases (NaN) are left blank.
+    """
+    x = np.asarray(xvalues, dtype=float)
+    y = np.asarray(yvalues, dtype=float)
+    for name, v in (("xvalues", x), ("yvalues", y)):
+        if v.ndim != 1 or v.size < 1:
+            raise ValueError(f"{name}: expected a non-empty 1-D sequence, got shape {v.shape}")
+    if not maps:
+        raise ValueError("maps: expected at least one metric, got none")
+    fig, axes = _figure(1, len(maps), height=3.6, width=4.6 * len(maps))
+    for ax, (name, zs) in zip(axes[0], maps.items()):
+        z = np.asarray(zs, dtype=float)
+        if z.shape != (x.size, y.size):
+            raise ValueError(f"maps[{name!r}]: expected shape {(x.size, y.size)}, got {z.shape}")
+        im = ax.imshow(np.ma.masked_invalid(z.T), origin="lower", aspect="auto",
+                       cmap="viridis", interpolation="nearest")
+        ax.set_xticks(range(x.size), [f"{v:g}" for v in x])
+        ax.set_yticks(range(y.size), [f"{v:g}" for v in y])
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(f"{name} ({unit})" if unit else name)
+        fig.colorbar(im, ax=ax)
+        if z.size <= 64:
+            for i in range(x.size):
+                for j in range(y.size):
+                    if np.isfinite(z[i, j]):  # dark text on the light end of viridis
+                        light = float(im.norm(z[i, j])) > 0.6
+                        ax.text(i, j, f"{z[i, j]:.4g}", ha="center", va="center", fontsize=7,
+                                color="k" if light else "w")
+    if title:
+        fig.suptitle(title)
     return _finish(fig, path)

@@ -128,9 +128,12 @@ def test_sweep_command_and_resume(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert (tmp_path / "sweep_frequencies.png").exists()
     assert main(args) == 0
     assert "2 ok (2 from earlier runs)" in capsys.readouterr().out
+    (tmp_path / "sweep_frequencies.png").unlink()
     assert main([*args, "--vary", "bearings.thrust.n_balls=13,16"]) == 1
     captured = capsys.readouterr()
     assert "'bearings.thrust.n_balls': 16" in captured.err and "do not fit" in captured.err
+    # two parameters: colour maps over the grid, the failed cases' cells blank
+    assert (tmp_path / "sweep_frequencies.png").exists()
 
 
 def test_progress_bar() -> None:

@@ -67,6 +67,13 @@ def test_other_plots(tmp_path: Path) -> None:
     assert len(fig.axes[0].get_lines()) == 3
     plotting.plot_parameter_study([10, 12, 14], {"f_b": [2000, 2280, 2500]},
                                   xlabel="rollers", path=tmp_path / "p.png")
+    fig = plotting.plot_sweep_map([1.0, 2.0, 4.0], [9, 13], {
+        "f_x": [[2000, 2010], [1500, 1510], [1000, np.nan]],
+        "f_z": [[400, 420], [300, 320], [200, np.nan]]},
+        xlabel="mass", ylabel="balls", path=tmp_path / "m.png")
+    assert len(fig.axes) == 4  # two maps and their colour bars
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert "1510" in texts and len(texts) == 5  # the failed (NaN) cell has no label
     for p in tmp_path.iterdir():
         assert p.read_bytes().startswith(PNG), p
 
@@ -84,3 +91,10 @@ def test_bad_arguments() -> None:
         plotting.plot_orbit(run, station=float("nan"))
     with pytest.raises(TypeError, match="path"):
         plotting.plot_orbit(run, path=3)
+    with pytest.raises(ValueError, match=r"maps\['f_x'\]: expected shape \(2, 3\), got \(3, 2\)"):
+        plotting.plot_sweep_map([1, 2], [1, 2, 3], {"f_x": np.zeros((3, 2))}, xlabel="a",
+                                ylabel="b")
+    with pytest.raises(ValueError, match="yvalues"):
+        plotting.plot_sweep_map([1, 2], [], {"f_x": np.zeros((2, 0))}, xlabel="a", ylabel="b")
+    with pytest.raises(ValueError, match="maps"):
+        plotting.plot_sweep_map([1, 2], [1], {}, xlabel="a", ylabel="b")

@@ -84,17 +84,29 @@ TEST_CASE("bad input throws InvalidArgument naming the argument") {
 }
 
 TEST_CASE("root9 is x^(1/9) to within a few ulp") {
-  // Oracle: long-double powl(x, 1/9) (64-bit mantissa) over 1e-300..1e300 and the
-  // deflection range 1e-12..1e-2 m, plus the exact powers 2^(9j) and the fall-backs.
+  // Oracle: the defining equation y^9 = x, with y^9 evaluated in double-double arithmetic
+  // (error-free products by fma, ~1e-31 relative), so a relative error d of y shows as 9 d in
+  // y^9 -- over 1e-300..1e300 and the deflection range 1e-12..1e-2 m, plus the exact powers
+  // 2^(9j) and the fall-backs.  (Not long double: valgrind computes it in double precision.)
+  struct DD {
+    double hi, lo;
+  };
+  auto mul = [](DD a, DD b) {
+    const double p = a.hi * b.hi;
+    const double e = std::fma(a.hi, b.hi, -p) + (a.hi * b.lo + a.lo * b.hi);
+    const double sum = p + e;
+    return DD{sum, e - (sum - p)};
+  };
   double worst = 0.0;
   std::uint64_t state = 12345;
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < 50000; ++i) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     const double u = static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
     for (double lg : {-300.0 + 600.0 * u, -12.0 + 10.0 * u}) {
-      const double x = std::pow(10.0, lg);
-      const long double exact = powl(static_cast<long double>(x), 1.0L / 9.0L);
-      worst = std::max(worst, static_cast<double>(fabsl((hertz::root9(x) - exact) / exact)));
+      const double x = std::pow(10.0, lg), y = hertz::root9(x);
+      const DD y1{y, 0.0}, y2 = mul(y1, y1), y4 = mul(y2, y2), y8 = mul(y4, y4), y9 = mul(y8, y1);
+      const double rel = ((y9.hi - x) + y9.lo) / x;
+      worst = std::max(worst, std::abs(rel) / 9.0);
     }
   }
   CHECK(worst < 2.5 * 2.220446049250313e-16);

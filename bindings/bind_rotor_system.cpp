@@ -160,7 +160,7 @@ void bind_rotor_system(py::module_& m) {
              double dt, double rtol, double atol, double tol, double tol_floor,
              int max_iterations, int record_every, long max_steps, double wall_time_limit,
              double max_deflection_ratio, int max_order, const std::string& nonlinear_solver,
-             const Eigen::Ref<const Eigen::VectorXd>& q0,
+             const std::string& linear_solver, const Eigen::Ref<const Eigen::VectorXd>& q0,
              const Eigen::Ref<const Eigen::VectorXd>& v0, py::object progress) {
             SimulationOptions o;
             o.method = parse_method(method);
@@ -180,6 +180,7 @@ void bind_rotor_system(py::module_& m) {
                                     std::to_string(max_order));
             o.max_order = max_order;
             o.nonlinear_solver = parse_nonlinear_solver(nonlinear_solver);
+            o.sundials_dense = parse_linear_solver(linear_solver);
             o.q0 = vec5(q0, "initial_displacement");
             o.v0 = vec5(v0, "initial_velocity");
             bool python_error = false;
@@ -227,6 +228,6 @@ void bind_rotor_system(py::module_& m) {
           py::arg("atol"), py::arg("tol"), py::arg("tol_floor"), py::arg("max_iterations"),
           py::arg("record_every"), py::arg("max_steps"), py::arg("wall_time_limit"),
           py::arg("max_deflection_ratio"), py::arg("max_order"), py::arg("nonlinear_solver"),
-          py::arg("initial_displacement"),
+          py::arg("linear_solver"), py::arg("initial_displacement"),
           py::arg("initial_velocity"), py::arg("progress") = py::none());
 }

@@ -37,6 +37,7 @@ SumLoad = _core.SumLoad
 
 METHODS = ("average-acceleration", "average-acceleration-newton", "cvode-bdf", "cvode-adams")
 NONLINEAR_SOLVERS = ("newton", "fixed-point")
+LINEAR_SOLVERS = ("structured", "dense")
 
 
 def _vec5(value: Any, name: str) -> np.ndarray:
@@ -353,7 +354,7 @@ class RotorSystem:
                  tol: float = 1e-3, *, tol_floor: float = 1e-15, max_iterations: int = 50,
                  record_every: int = 1, max_steps: int = 0, wall_time_limit: float = 0.0,
                  max_deflection_ratio: float = 0.02, max_order: int = 0,
-                 nonlinear_solver: str = "newton",
+                 nonlinear_solver: str = "newton", linear_solver: str = "structured",
                  initial_displacement: Sequence[float] | None = None,
                  initial_velocity: Sequence[float] | None = None,
                  progress: Callable[[float], Any] | None = None) -> Run:
@@ -388,6 +389,12 @@ class RotorSystem:
             ``"fixed-point"`` (functional iteration, no Jacobian; for non-stiff problems only).
             On the paper case the Hertzian contact onsets, not stiffness, limit the step and
             both converge; Newton needs fewer right-hand-side evaluations (10-20%).
+        linear_solver : str
+            CVODE's Newton linear solver, both direct and fed by the analytic Jacobian:
+            ``"structured"`` (default: the engine's 10-state vector and the 5x5 Schur
+            complement of the block Jacobian) or ``"dense"`` (SUNDIALS' serial vector and
+            dense LU on the 10x10 matrix: the same accuracy, round-off apart, and 2-3x the
+            wall time on the paper case).
         initial_displacement, initial_velocity : 5-vectors, optional
             Initial state (eq 45: zero by default).
         progress : callable, optional
@@ -404,6 +411,9 @@ class RotorSystem:
         if nonlinear_solver not in NONLINEAR_SOLVERS:
             raise ValueError(f"nonlinear_solver must be one of {', '.join(NONLINEAR_SOLVERS)}; "
                              f"got {nonlinear_solver!r}")
+        if linear_solver not in LINEAR_SOLVERS:
+            raise ValueError(f"linear_solver must be one of {', '.join(LINEAR_SOLVERS)}; "
+                             f"got {linear_solver!r}")
         if not isinstance(load, _core.Load):
             load = ConstantLoad(load)
         q0 = np.zeros(5) if initial_displacement is None else _vec5(initial_displacement,
@@ -422,7 +432,7 @@ class RotorSystem:
             int(record_every), int(max_steps),
             _scalar(wall_time_limit, "wall_time_limit", non_negative=True),
             _scalar(max_deflection_ratio, "max_deflection_ratio", positive=True), int(max_order),
-            nonlinear_solver, q0, v0, progress)
+            nonlinear_solver, linear_solver, q0, v0, progress)
         run = Run(time=out["time"], displacement=out["displacement"], velocity=out["velocity"],
                   bearing_loads=out["bearing_loads"], stats=dict(out["stats"]),
                   support_positions=self.support_positions, support_names=self.names,

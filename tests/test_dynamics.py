@@ -209,6 +209,25 @@ def test_cvode_nonlinear_solvers_agree_to_tolerance(method: str) -> None:
     assert {k: v for k, v in default.stats.items() if k != "wall_time"} == same
 
 
+@pytest.mark.parametrize("method", ["cvode-bdf", "cvode-adams"])
+def test_cvode_linear_solvers_agree_to_tolerance(method: str) -> None:
+    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- the engine's structured solver (the
+    # default) and SUNDIALS' dense LU both reach the accuracy rtol 1e-8 gives, with step counts
+    # within a few percent (their round-off differs, so the step sequences do too).
+    s = cases.paper1997_system()
+    load = cases.paper1997_impulse()
+    ref = s.simulate(load, t_end=2e-3, dt=1e-6, method="cvode-bdf", rtol=1e-12, atol=1e-16)
+    peak = np.abs(ref.displacement[:, :3]).max()
+    runs = {ls: s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14,
+                           linear_solver=ls) for ls in ("structured", "dense")}
+    for run in runs.values():
+        assert np.abs(run.displacement[:, :3] - ref.displacement[:, :3]).max() < 1e-5 * peak
+    steps = [run.stats["steps"] for run in runs.values()]
+    assert abs(steps[0] - steps[1]) < 0.05 * max(steps)
+    with pytest.raises(ValueError, match="linear_solver must be one of"):
+        s.simulate(load, t_end=1e-5, method=method, linear_solver="klu")
+
+
 def test_natural_frequencies_agree_with_fft_of_free_response() -> None:
     # Oracle: second method -- the FFT peak of a small free vibration about the loaded
     # equilibrium equals the linearised natural frequency (1% covers the FFT resolution and

@@ -33,6 +33,13 @@ NonlinearSolver parse_nonlinear_solver(const std::string& name) {
                         name + "'");
 }
 
+bool parse_linear_solver(const std::string& name) {
+  if (name == "structured") return false;
+  if (name == "dense") return true;
+  throw InvalidArgument("linear_solver must be one of 'structured', 'dense', got '" + name +
+                        "'");
+}
+
 std::string method_name(Method m) {
   switch (m) {
     case Method::AverageAcceleration: return "average-acceleration";

@@ -36,6 +36,9 @@ enum class Method { AverageAcceleration, AverageAccelerationNewton, CvodeBdf, Cv
 // CVODE's corrector iteration: Newton on the analytic Jacobian, or fixed-point (functional).
 enum class NonlinearSolver { Newton, FixedPoint };
 NonlinearSolver parse_nonlinear_solver(const std::string& name);  // "newton", "fixed-point"
+// CVODE's linear solver: "structured" (the engine's 10-state vector and Schur-complement
+// direct solver, false) or "dense" (SUNDIALS' serial vector and dense LU, true).
+bool parse_linear_solver(const std::string& name);
 Method parse_method(const std::string& name);
 std::string method_name(Method m);
 

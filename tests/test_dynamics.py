@@ -190,42 +190,33 @@ def test_cvode_and_average_acceleration_agree_on_paper_case() -> None:
 
 
 @pytest.mark.parametrize("method", ["cvode-bdf", "cvode-adams"])
-def test_cvode_nonlinear_solvers_agree_to_tolerance(method: str) -> None:
-    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- Newton (the default) and fixed-point
-    # correctors each reach the accuracy rtol 1e-8 gives (relative 1e-5 over 2 ms), and only
-    # Newton evaluates Jacobians.
+@pytest.mark.parametrize("option, choices", [("nonlinear_solver", ("newton", "fixed-point")),
+                                             ("linear_solver", ("structured", "dense"))])
+def test_cvode_solver_options_agree_to_tolerance(method: str, option: str,
+                                                 choices: tuple[str, str]) -> None:
+    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- each corrector (Newton, the default,
+    # and fixed-point) and each linear solver (the engine's structured one, the default, and
+    # SUNDIALS' dense LU) reaches the accuracy rtol 1e-8 gives (relative 1e-5 over 2 ms); only
+    # Newton evaluates Jacobians; the linear solvers differ in round-off only, so their step
+    # counts agree within a few percent; the default is the first choice.
     s = cases.paper1997_system()
     load = cases.paper1997_impulse()
     ref = s.simulate(load, t_end=2e-3, dt=1e-6, method="cvode-bdf", rtol=1e-12, atol=1e-16)
     peak = np.abs(ref.displacement[:, :3]).max()
-    runs = {n: s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14,
-                          nonlinear_solver=n) for n in ("newton", "fixed-point")}
+    runs = {c: s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14,
+                          **{option: c}) for c in choices}
     for run in runs.values():
         assert np.abs(run.displacement[:, :3] - ref.displacement[:, :3]).max() < 1e-5 * peak
-    assert runs["newton"].stats["jacobian_evals"] > 0
-    assert runs["fixed-point"].stats["jacobian_evals"] == 0
+    first, second = (runs[c].stats for c in choices)
+    if option == "nonlinear_solver":
+        assert first["jacobian_evals"] > 0 and second["jacobian_evals"] == 0
+    else:
+        assert abs(first["steps"] - second["steps"]) < 0.05 * max(first["steps"], second["steps"])
     default = s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14)
-    same = {k: v for k, v in runs["newton"].stats.items() if k != "wall_time"}
-    assert {k: v for k, v in default.stats.items() if k != "wall_time"} == same
-
-
-@pytest.mark.parametrize("method", ["cvode-bdf", "cvode-adams"])
-def test_cvode_linear_solvers_agree_to_tolerance(method: str) -> None:
-    # Oracle: a tight cvode-bdf reference (rtol 1e-12) -- the engine's structured solver (the
-    # default) and SUNDIALS' dense LU both reach the accuracy rtol 1e-8 gives, with step counts
-    # within a few percent (their round-off differs, so the step sequences do too).
-    s = cases.paper1997_system()
-    load = cases.paper1997_impulse()
-    ref = s.simulate(load, t_end=2e-3, dt=1e-6, method="cvode-bdf", rtol=1e-12, atol=1e-16)
-    peak = np.abs(ref.displacement[:, :3]).max()
-    runs = {ls: s.simulate(load, t_end=2e-3, dt=1e-6, method=method, rtol=1e-8, atol=1e-14,
-                           linear_solver=ls) for ls in ("structured", "dense")}
-    for run in runs.values():
-        assert np.abs(run.displacement[:, :3] - ref.displacement[:, :3]).max() < 1e-5 * peak
-    steps = [run.stats["steps"] for run in runs.values()]
-    assert abs(steps[0] - steps[1]) < 0.05 * max(steps)
-    with pytest.raises(ValueError, match="linear_solver must be one of"):
-        s.simulate(load, t_end=1e-5, method=method, linear_solver="klu")
+    assert ({k: v for k, v in default.stats.items() if k != "wall_time"}
+            == {k: v for k, v in first.items() if k != "wall_time"})
+    with pytest.raises(ValueError, match=f"{option} must be one of"):
+        s.simulate(load, t_end=1e-5, method=method, **{option: "klu"})
 
 
 def test_natural_frequencies_agree_with_fft_of_free_response() -> None:

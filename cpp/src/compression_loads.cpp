@@ -277,9 +277,44 @@ ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
       push(left, rb, gl);
     }
   };
-  // seal angles of the unsealed columns along a run piece: cell-centred samples every
-  // node_step / 8 (nearest table point, as the label), linear in between
+  // Seal angles of the unsealed columns along a run piece [r1, r2] of the line at table angle
+  // th_line: cell-centred samples every node_step / 8 (nearest table point, as the label),
+  // linear in between.  A sample that falls on a sealed column (a flip the node search stepped
+  // over) takes its neighbour's value; if every sample is sealed, the midpoint alone is the
+  // sample.  Returns false, storing nothing, if the midpoint too is sealed (then the piece is a
+  // sealed one).
   const double hs = node_step / 8;
+  auto sample_run = [&](double th_line, double R, ChordPiece& pc) {
+    const int ns = std::max(2, static_cast<int>(std::ceil((pc.r2 - pc.r1) / hs)));
+    const size_t start = run_rho.size();
+    int valid = 0;
+    for (int k = 0; k < ns; ++k) {
+      const double x = pc.r1 + (pc.r2 - pc.r1) * (k + 0.5) / ns, gq = th_line + rate * x;
+      const Col c = column(std::sin(gq), std::cos(gq), R, x);
+      run_rho.push_back(x);
+      run_sig.push_back(c.sealed ? std::nan("") : c.sig);
+      valid += !c.sealed;
+    }
+    if (valid == 0) {
+      run_rho.resize(start), run_sig.resize(start);
+      const double x = 0.5 * (pc.r1 + pc.r2), gq = th_line + rate * x;
+      const Col c = column(std::sin(gq), std::cos(gq), R, x);
+      if (c.sealed) return false;
+      run_rho.push_back(x), run_sig.push_back(c.sig);
+      pc.run = static_cast<int>(start), pc.nrun = 1, pc.mono = true, pc.rsh = 0.0, pc.ssh = 0.0;
+      return true;
+    }
+    double* sv = &run_sig[start];
+    for (int k = 1; k < ns; ++k)
+      if (std::isnan(sv[k])) sv[k] = sv[k - 1];
+    for (int k = ns - 2; k >= 0; --k)
+      if (std::isnan(sv[k])) sv[k] = sv[k + 1];
+    int up = 0, down = 0;
+    for (int k = 1; k < ns; ++k) up += sv[k] > sv[k - 1], down += sv[k] < sv[k - 1];
+    pc.run = static_cast<int>(start), pc.nrun = ns, pc.mono = up == 0 || down == 0;
+    pc.rsh = 0.0, pc.ssh = 0.0;
+    return true;
+  };
   std::vector<ChordPiece> base;
   std::vector<double> base_smo;
   for (int i = 0; i < n; ++i) {
@@ -290,31 +325,11 @@ ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
     search(th, R, half, dlo + std::min(0.0, (N - 1) * D), dhi + std::max(0.0, (N - 1) * D),
            base);
     for (ChordPiece& b : base) {
-      base_smo.push_back(b.G - kRunKey);
-      if (!(b.G > 0.5 * kRunKey)) continue;
-      const int ns = std::max(2, static_cast<int>(std::ceil((b.r2 - b.r1) / hs)));
-      b.run = static_cast<int>(run_rho.size()), b.nrun = ns;
-      int up = 0, down = 0, valid = 0;
-      for (int k = 0; k < ns; ++k) {
-        const double x = b.r1 + (b.r2 - b.r1) * (k + 0.5) / ns, gq = th + rate * x;
-        const Col c = column(std::sin(gq), std::cos(gq), R, x);
-        run_rho.push_back(x);
-        // a sealed column between two nodes (a flip the search stepped over): take the
-        // neighbouring unsealed sample's value
-        run_sig.push_back(c.sealed ? std::nan("") : c.sig);
-        valid += !c.sealed;
-      }
-      double* sv = &run_sig[b.run];
-      if (valid == 0) {
-        for (int k = 0; k < ns; ++k) sv[k] = 0.0;  // cannot happen: the key says unsealed
-      } else {
-        for (int k = 1; k < ns; ++k)
-          if (std::isnan(sv[k])) sv[k] = sv[k - 1];
-        for (int k = ns - 2; k >= 0; --k)
-          if (std::isnan(sv[k])) sv[k] = sv[k + 1];
-      }
-      for (int k = 1; k < ns; ++k) up += sv[k] > sv[k - 1], down += sv[k] < sv[k - 1];
-      b.mono = up == 0 || down == 0;
+      const double xm = 0.5 * (b.r1 + b.r2), gm = th + rate * xm;
+      const Col c = column(std::sin(gm), std::cos(gm), R, xm);
+      base_smo.push_back(c.smo);
+      // a run piece whose samples and midpoint are all sealed is a sealed piece after all
+      if (b.G > 0.5 * kRunKey && !sample_run(th, R, b)) b.G = c.G;
     }
     for (int j = 0; j < N; ++j) {
       auto& dst = lp[static_cast<size_t>(j) * n + i];
@@ -326,12 +341,16 @@ ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
         // this copy's column inside the piece (the positions are exact images)
         const double xm = 0.5 * (r1 + r2), gm = thj + rate * xm;
         const Col c = column(std::sin(gm), std::cos(gm), R, xm);
-        ChordPiece pc{r1, r2, c.sealed ? c.G : 0.0, std::sin(thj + rate * r1),
-                      std::cos(thj + rate * r1), std::sin(thj + rate * r2),
-                      std::cos(thj + rate * r2)};
-        if (b.run >= 0 && !c.sealed) {
-          pc.run = b.run, pc.nrun = b.nrun, pc.mono = b.mono;
-          pc.smo = c.smo, pc.rsh = -j * D, pc.ssh = c.smo - base_smo[ib];
+        ChordPiece pc{r1, r2, c.G, std::sin(thj + rate * r1), std::cos(thj + rate * r1),
+                      std::sin(thj + rate * r2), std::cos(thj + rate * r2)};
+        if (!c.sealed) {
+          pc.smo = c.smo;
+          if (b.run >= 0) {  // the base copy's samples, shifted
+            pc.run = b.run, pc.nrun = b.nrun, pc.mono = b.mono;
+            pc.rsh = -j * D, pc.ssh = c.smo - base_smo[ib];
+          } else {  // round-off at a column boundary: this copy's own samples (its midpoint
+            sample_run(thj, R, pc);  // is unsealed, so they exist)
+          }
         }
         dst.push_back(pc);
       }

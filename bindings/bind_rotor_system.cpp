@@ -35,6 +35,59 @@ py::dict stats_dict(const SimulationStats& s) {
 }  // namespace
 
 void bind_rotor_system(py::module_& m) {
+  // Integration settings (SI), the engine's SimulationOptions; RotorSystem.simulate in
+  // screwdyn.rotor fills it from its keyword arguments.
+  py::class_<SimulationOptions>(m, "SimulationOptions", "Integration settings of simulate (SI).")
+      .def(py::init<>())
+      .def_property(
+          "method", [](const SimulationOptions& o) { return method_name(o.method); },
+          [](SimulationOptions& o, const std::string& v) { o.method = parse_method(v); })
+      .def_readwrite("t_end", &SimulationOptions::t_end)
+      .def_readwrite("dt", &SimulationOptions::dt)
+      .def_readwrite("rtol", &SimulationOptions::rtol)
+      .def_readwrite("atol", &SimulationOptions::atol)
+      .def_readwrite("tol", &SimulationOptions::tol)
+      .def_readwrite("tol_floor", &SimulationOptions::tol_floor)
+      .def_readwrite("max_iterations", &SimulationOptions::max_iterations)
+      .def_readwrite("record_every", &SimulationOptions::record_every)
+      .def_readwrite("max_steps", &SimulationOptions::max_steps)
+      .def_property(
+          "max_order", [](const SimulationOptions& o) { return o.max_order; },
+          [](SimulationOptions& o, int v) {
+            if (v < 0)
+              throw InvalidArgument("max_order must be non-negative, got " + std::to_string(v));
+            o.max_order = v;
+          })
+      .def_property(
+          "nonlinear_solver",
+          [](const SimulationOptions& o) {
+            return std::string(o.nonlinear_solver == NonlinearSolver::Newton ? "newton"
+                                                                             : "fixed-point");
+          },
+          [](SimulationOptions& o, const std::string& v) {
+            o.nonlinear_solver = parse_nonlinear_solver(v);
+          })
+      .def_property(
+          "linear_solver",
+          [](const SimulationOptions& o) {
+            return std::string(o.sundials_dense ? "dense" : "structured");
+          },
+          [](SimulationOptions& o, const std::string& v) {
+            o.sundials_dense = parse_linear_solver(v);
+          })
+      .def_readwrite("wall_time_limit", &SimulationOptions::wall_time_limit)
+      .def_readwrite("max_deflection_ratio", &SimulationOptions::max_deflection_ratio)
+      .def_property(
+          "initial_displacement", [](const SimulationOptions& o) { return Eigen::VectorXd(o.q0); },
+          [](SimulationOptions& o, const Eigen::Ref<const Eigen::VectorXd>& v) {
+            o.q0 = vec5(v, "initial_displacement");
+          })
+      .def_property(
+          "initial_velocity", [](const SimulationOptions& o) { return Eigen::VectorXd(o.v0); },
+          [](SimulationOptions& o, const Eigen::Ref<const Eigen::VectorXd>& v) {
+            o.v0 = vec5(v, "initial_velocity");
+          });
+
   py::class_<LinearSupport, Bearing, std::shared_ptr<LinearSupport>>(
       m, "LinearSupport", "Linear elastic support: loads = -K d, K a symmetric 5x5 (N/m, N m/rad).")
       .def(py::init([](const Eigen::Ref<const Eigen::MatrixXd>& k) {
@@ -156,33 +209,8 @@ void bind_rotor_system(py::module_& m) {
            py::arg("q"), py::arg("speed"), py::arg("t") = 0.0)
       .def(
           "simulate",
-          [](const RotorSystem& s, const Load& load, const std::string& method, double t_end,
-             double dt, double rtol, double atol, double tol, double tol_floor,
-             int max_iterations, int record_every, long max_steps, double wall_time_limit,
-             double max_deflection_ratio, int max_order, const std::string& nonlinear_solver,
-             const std::string& linear_solver, const Eigen::Ref<const Eigen::VectorXd>& q0,
-             const Eigen::Ref<const Eigen::VectorXd>& v0, py::object progress) {
-            SimulationOptions o;
-            o.method = parse_method(method);
-            o.t_end = t_end;
-            o.dt = dt;
-            o.rtol = rtol;
-            o.atol = atol;
-            o.tol = tol;
-            o.tol_floor = tol_floor;
-            o.max_iterations = max_iterations;
-            o.record_every = record_every;
-            o.max_steps = max_steps;
-            o.wall_time_limit = wall_time_limit;
-            o.max_deflection_ratio = max_deflection_ratio;
-            if (max_order < 0)
-              throw InvalidArgument("max_order must be non-negative, got " +
-                                    std::to_string(max_order));
-            o.max_order = max_order;
-            o.nonlinear_solver = parse_nonlinear_solver(nonlinear_solver);
-            o.sundials_dense = parse_linear_solver(linear_solver);
-            o.q0 = vec5(q0, "initial_displacement");
-            o.v0 = vec5(v0, "initial_velocity");
+          [](const RotorSystem& s, const Load& load, const SimulationOptions& o,
+             py::object progress) {
             bool python_error = false;
             PollFn poll = [&](double fraction) {
               py::gil_scoped_acquire gil;
@@ -224,10 +252,5 @@ void bind_rotor_system(py::module_& m) {
             out["failure_state"] = Eigen::VectorXd(r.failure_state);
             return out;
           },
-          py::arg("load"), py::arg("method"), py::arg("t_end"), py::arg("dt"), py::arg("rtol"),
-          py::arg("atol"), py::arg("tol"), py::arg("tol_floor"), py::arg("max_iterations"),
-          py::arg("record_every"), py::arg("max_steps"), py::arg("wall_time_limit"),
-          py::arg("max_deflection_ratio"), py::arg("max_order"), py::arg("nonlinear_solver"),
-          py::arg("linear_solver"), py::arg("initial_displacement"),
-          py::arg("initial_velocity"), py::arg("progress") = py::none());
+          py::arg("load"), py::arg("options"), py::arg("progress") = py::none());
 }

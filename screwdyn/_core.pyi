@@ -9,7 +9,7 @@ import numpy.typing
 import typing
 import types
 hertz: types.ModuleType
-__all__: list[str] = ['BallBearing', 'Bearing', 'CompressorModel', 'ConstantLoad', 'LinearSupport', 'Load', 'PeriodicLoad', 'Profile', 'PulseLoad', 'RollerBearing', 'RotorSystem', 'SealLine', 'SumLoad', 'format_profile_text', 'generate_symmetric_circular', 'helical_patch_loads', 'hertz', 'max_interference', 'parse_profile_text', 'read_profile_file', 'signed_distance', 'simple_support_reactions', 'write_profile_file']
+__all__: list[str] = ['BallBearing', 'Bearing', 'CompressorModel', 'ConstantLoad', 'LinearSupport', 'Load', 'PeriodicLoad', 'Profile', 'PulseLoad', 'RollerBearing', 'RotorSystem', 'SealLine', 'SimulationOptions', 'SumLoad', 'format_profile_text', 'generate_symmetric_circular', 'helical_patch_loads', 'hertz', 'max_interference', 'parse_profile_text', 'read_profile_file', 'signed_distance', 'simple_support_reactions', 'write_profile_file']
 class Bearing:
     """
     Base class of the rolling-element bearings.
@@ -144,6 +144,89 @@ class BallBearing(Bearing):
     @property
     def outer_groove_radius(self) -> float:
         ...
+class SimulationOptions:
+    """
+    Integration settings of simulate (SI).
+    """
+    initial_displacement: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]
+    initial_velocity: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]
+    linear_solver: str
+    method: str
+    nonlinear_solver: str
+    def __init__(self) -> None:
+        ...
+    @property
+    def atol(self) -> float:
+        ...
+    @atol.setter
+    def atol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_deflection_ratio(self) -> float:
+        ...
+    @max_deflection_ratio.setter
+    def max_deflection_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_iterations(self) -> int:
+        ...
+    @max_iterations.setter
+    def max_iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_order(self) -> int:
+        ...
+    @max_order.setter
+    def max_order(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_steps(self) -> int:
+        ...
+    @max_steps.setter
+    def max_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record_every(self) -> int:
+        ...
+    @record_every.setter
+    def record_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rtol(self) -> float:
+        ...
+    @rtol.setter
+    def rtol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_end(self) -> float:
+        ...
+    @t_end.setter
+    def t_end(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tol(self) -> float:
+        ...
+    @tol.setter
+    def tol(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tol_floor(self) -> float:
+        ...
+    @tol_floor.setter
+    def tol_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wall_time_limit(self) -> float:
+        ...
+    @wall_time_limit.setter
+    def wall_time_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class LinearSupport(Bearing):
     """
     Linear elastic support: loads = -K d, K a symmetric 5x5 (N/m, N m/rad).
@@ -231,7 +314,7 @@ class RotorSystem:
         ...
     def natural_frequencies_at(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], speed: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
-    def simulate(self, load: Load, method: str, t_end: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, rtol: typing.SupportsFloat | typing.SupportsIndex, atol: typing.SupportsFloat | typing.SupportsIndex, tol: typing.SupportsFloat | typing.SupportsIndex, tol_floor: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, record_every: typing.SupportsInt | typing.SupportsIndex, max_steps: typing.SupportsInt | typing.SupportsIndex, wall_time_limit: typing.SupportsFloat | typing.SupportsIndex, max_deflection_ratio: typing.SupportsFloat | typing.SupportsIndex, max_order: typing.SupportsInt | typing.SupportsIndex, nonlinear_solver: str, linear_solver: str, initial_displacement: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], initial_velocity: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], progress: typing.Any = None) -> dict:
+    def simulate(self, load: Load, options: SimulationOptions, progress: typing.Any = None) -> dict:
         ...
     def stiffness_matrix(self, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], t: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         ...

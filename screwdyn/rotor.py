@@ -424,15 +424,26 @@ class RotorSystem:
                           ("max_steps", max_steps), ("max_order", max_order)):
             if isinstance(val, bool) or not isinstance(val, (int, np.integer)):
                 raise TypeError(f"{name} must be an integer, got {val!r}")
-        out = self._core.simulate(
-            load, method, _scalar(t_end, "t_end", non_negative=True),
-            _scalar(dt, "dt", positive=True), _scalar(rtol, "rtol", positive=True),
-            _scalar(atol, "atol", positive=True), _scalar(tol, "tol", positive=True),
-            _scalar(tol_floor, "tol_floor", non_negative=True), int(max_iterations),
-            int(record_every), int(max_steps),
-            _scalar(wall_time_limit, "wall_time_limit", non_negative=True),
-            _scalar(max_deflection_ratio, "max_deflection_ratio", positive=True), int(max_order),
-            nonlinear_solver, linear_solver, q0, v0, progress)
+        opts = _core.SimulationOptions()
+        opts.method = method
+        opts.t_end = _scalar(t_end, "t_end", non_negative=True)
+        opts.dt = _scalar(dt, "dt", positive=True)
+        opts.rtol = _scalar(rtol, "rtol", positive=True)
+        opts.atol = _scalar(atol, "atol", positive=True)
+        opts.tol = _scalar(tol, "tol", positive=True)
+        opts.tol_floor = _scalar(tol_floor, "tol_floor", non_negative=True)
+        opts.max_iterations = int(max_iterations)
+        opts.record_every = int(record_every)
+        opts.max_steps = int(max_steps)
+        opts.wall_time_limit = _scalar(wall_time_limit, "wall_time_limit", non_negative=True)
+        opts.max_deflection_ratio = _scalar(max_deflection_ratio, "max_deflection_ratio",
+                                            positive=True)
+        opts.max_order = int(max_order)
+        opts.nonlinear_solver = nonlinear_solver
+        opts.linear_solver = linear_solver
+        opts.initial_displacement = q0
+        opts.initial_velocity = v0
+        out = self._core.simulate(load, opts, progress)
         run = Run(time=out["time"], displacement=out["displacement"], velocity=out["velocity"],
                   bearing_loads=out["bearing_loads"], stats=dict(out["stats"]),
                   support_positions=self.support_positions, support_names=self.names,

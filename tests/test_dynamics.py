@@ -482,3 +482,24 @@ def test_equilibrium_with_clearance_takes_up_the_play() -> None:
         assert -q[0] > -q0[0] + 0.9 * c
         assert_allclose(s.bearing_force(q)[0] + s._core.external_force(f), 0.0,
                         atol=1e-8 * np.abs(f).max())
+
+
+def test_simulation_options_of_the_binding_round_trip() -> None:
+    # Oracle: what was set is read back (strings mapped both ways); bad values raise ValueError
+    # naming the field -- the object RotorSystem.simulate fills from its keywords.
+    from screwdyn import _core
+
+    o = _core.SimulationOptions()
+    assert o.method == "average-acceleration" and o.linear_solver == "structured"
+    o.method, o.nonlinear_solver, o.linear_solver = "cvode-adams", "fixed-point", "dense"
+    o.t_end, o.dt, o.max_order = 0.02, 2e-6, 3
+    o.initial_displacement = np.arange(5.0)
+    assert (o.method, o.nonlinear_solver, o.linear_solver) == ("cvode-adams", "fixed-point",
+                                                               "dense")
+    assert (o.t_end, o.dt, o.max_order) == (0.02, 2e-6, 3)
+    np.testing.assert_array_equal(o.initial_displacement, np.arange(5.0))
+    for field, bad, match in (("method", "euler", "method"), ("max_order", -1, "max_order"),
+                              ("linear_solver", "klu", "linear_solver"),
+                              ("initial_velocity", np.zeros(4), "initial_velocity")):
+        with pytest.raises(ValueError, match=match):
+            setattr(o, field, bad)

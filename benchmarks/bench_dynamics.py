@@ -150,18 +150,14 @@ class Bench:
         qref = ref.displacement
         qscale = float(np.abs(qref[:, :3]).max())
         # check of the reference against a fine average-acceleration-newton run
-        t0 = time.perf_counter()
-        fine = self.system.simulate(self.load, t_end=span, dt=5e-8,
-                                    method="average-acceleration-newton", record_every=20,
-                                    tol=1e-10)
-        w_fine = time.perf_counter() - t0
-        e_fine = trans_error(fine.displacement, qref)
-        t0 = time.perf_counter()
-        fine2 = self.system.simulate(self.load, t_end=span, dt=1e-7,
-                                     method="average-acceleration-newton", record_every=10,
-                                     tol=1e-10)
-        w_fine2 = time.perf_counter() - t0
-        e_fine2 = trans_error(fine2.displacement, qref)
+        checks = []  # (error, wall) at dt = 0.05 us and 0.1 us, both on the 1 us output grid
+        for dt_fine, every in ((5e-8, 20), (1e-7, 10)):
+            t0 = time.perf_counter()
+            fine = self.system.simulate(self.load, t_end=span, dt=dt_fine,
+                                        method="average-acceleration-newton",
+                                        record_every=every, tol=1e-10)
+            checks.append((trans_error(fine.displacement, qref), time.perf_counter() - t0))
+        (e_fine, w_fine), (e_fine2, w_fine2) = checks
 
         rows: list[str] = []
         for method, tol in (("average-acceleration", 1e-3), ("average-acceleration", 1e-6),

@@ -110,6 +110,16 @@ struct SideTables {
   std::vector<double> s0, c0, sx, cx, sg, smn;
   double sL, cL, ik, ik2, iP, Lt;
   std::vector<double> tmv, stv, ctv;  // male angles, sin and cos of rate * angle
+  // The stages (see the file comment).
+  ChordPieces find_chord_pieces(double node_step) const;
+  void add_run_part(const ChordPieces& cp, const PressureTable& pressure, double* a, double tm,
+                    size_t q, const ChordPiece& c, double v1, double s1, double c1, double v2,
+                    double s2, double c2, double pown) const;
+  void add_grouped_helix(const PressureTable& pressure, std::vector<double>& acc) const;
+  void add_swept_chord(const ChordPieces& cp, const PressureTable& pressure,
+                       std::vector<double>& acc) const;
+  void add_line_by_line(const ChordPieces& cp, const PressureTable& pressure, int m,
+                        std::vector<double>& acc) const;
   // A line's chamber index at male angle tm: the largest k with sig + k P <= tm.
   double own_k(double sig, double tm) const {
     double k = std::floor((tm - sig) * iP);
@@ -167,16 +177,7 @@ SideTables::SideTables(const Compressor& c, int side_, Derivative d, int n_angle
 }
 
 // Stage 1: pieces of the other rotor's label beyond the chord, per line (see ChordPiece).
-ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
-  const int side = t.side;
-  const Profile& p = t.p;
-  const Profile& op = t.op;
-  const ChamberSide& os = t.os;
-  const int n = t.n, N = t.N;
-  const size_t tot = t.tot;
-  const double rate = t.rate, Po = t.Po, iPo = t.iPo;
-  const double tau = t.tau, period = t.period, A = t.A, ratio = t.ratio;
-  const double dc = t.dc, cdir = t.cdir;
+ChordPieces SideTables::find_chord_pieces(double node_step) const {
   ChordPieces out;
   auto& lp = out.lines;
   lp.resize(tot);
@@ -362,16 +363,9 @@ ChordPieces find_chord_pieces(const SideTables& t, double node_step) {
 // Adds the part [v1, v2] of the run piece c of line q at male angle tm, with the line's own
 // pressure pown: cut where an unsealed column's chamber changes (sigma linear between the
 // samples).
-void add_run_part(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
-                  double* a, double tm, size_t q, const ChordPiece& c, double v1, double s1,
-                  double c1, double v2, double s2, double c2, double pown) {
-  const Profile& p = t.p;
-  const ChamberSide& s = t.s;
-  const ChamberSide& os = t.os;
-  const auto& dr = t.dr;
-  const int n = t.n;
-  const double kap = t.kap, rate = t.rate, Po = t.Po, iPo = t.iPo;
-  const double Lt = t.Lt;
+void SideTables::add_run_part(const ChordPieces& cp, const PressureTable& pressure, double* a,
+                              double tm, size_t q, const ChordPiece& c, double v1, double s1,
+                              double c1, double v2, double s2, double c2, double pown) const {
   if (!(v2 > v1)) return;
   const double* rr = &cp.rho[c.run];
   const double* ss = &cp.sigma[c.run];
@@ -430,19 +424,8 @@ void add_run_part(const SideTables& t, const ChordPieces& cp, const PressureTabl
 // groove the lines sorted by seal angle give, for every angle, a few contiguous ranges
 // of equal (k, crossing), summed by prefix sums.  Identical to the per-line loop below
 // to round-off (cpp/tests/test_loads.cpp checks both).
-void add_grouped_helix(const SideTables& t, const PressureTable& pressure,
-                       std::vector<double>& acc) {
-  const int n_angles = t.n_angles;
-  const Profile& p = t.p;
-  const ChamberSide& s = t.s;
-  const auto& dr = t.dr;
-  const int n = t.n, N = t.N;
-  const size_t tot = t.tot;
-  const double P = t.P, kap = t.kap;
-  const double L = t.L, tau = t.tau;
-  const auto &s0 = t.s0, &c0 = t.c0, &sx = t.sx, &cx = t.cx, &sg = t.sg, &smn = t.smn;
-  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
-  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+void SideTables::add_grouped_helix(const PressureTable& pressure,
+                                   std::vector<double>& acc) const {
   constexpr int kW = 78;  // 6 outputs x (cross pn: a b c d dsig, cross po: 5, plain pn: a b c)
   struct Group {
     std::vector<double> sig;  // sorted effective seal angle
@@ -569,22 +552,10 @@ void add_grouped_helix(const SideTables& t, const PressureTable& pressure,
 // the line's own label changes (rho = sig + k P: for a sealed line the own label, too, is a
 // function of rho alone; an unsealed line's label is constant along it and changes with tm),
 // then swept over the angles.
-void add_swept_chord(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
-                     std::vector<double>& acc) {
-  const int n_angles = t.n_angles;
-  const Profile& p = t.p;
-  const ChamberSide& s = t.s;
-  const auto& dr = t.dr;
-  const int n = t.n;
-  const size_t tot = t.tot;
-  const double P = t.P, kap = t.kap, rate = t.rate;
-  const double L = t.L, tau = t.tau, period = t.period;
-  const auto &s0 = t.s0, &c0 = t.c0, &sg = t.sg, &smn = t.smn;
-  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
-  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+void SideTables::add_swept_chord(const ChordPieces& cp, const PressureTable& pressure,
+                                 std::vector<double>& acc) const {
   const auto& lp = cp.lines;
-  auto own_k = [&](double sig, double tm) { return t.own_k(sig, tm); };
-  auto run_part = [&](auto&&... args) { add_run_part(t, cp, pressure, args...); };
+  auto run_part = [&](auto&&... args) { add_run_part(cp, pressure, args...); };
   using T4 = std::array<double, 4>;  // over (cos rate tm, sin rate tm, 1, tm)
   struct Sub {
     double r1, r2, G, H, s1, c1, s2, c2;
@@ -769,21 +740,10 @@ void add_swept_chord(const SideTables& t, const ChordPieces& cp, const PressureT
 }
 
 // Reference (direct = true) and the z trapezoid (z_intervals > 0): line by line.
-void add_line_by_line(const SideTables& t, const ChordPieces& cp, const PressureTable& pressure,
-                      int m, std::vector<double>& acc) {
-  const int n_angles = t.n_angles;
-  const Profile& p = t.p;
-  const ChamberSide& s = t.s;
-  const auto& dr = t.dr;
-  const int n = t.n;
-  const size_t tot = t.tot;
-  const double P = t.P, kap = t.kap;
-  const double L = t.L, tau = t.tau;
-  const auto &s0 = t.s0, &c0 = t.c0, &sx = t.sx, &cx = t.cx, &sg = t.sg, &smn = t.smn;
-  const double sL = t.sL, cL = t.cL, ik = t.ik, ik2 = t.ik2, iP = t.iP, Lt = t.Lt;
-  const auto &tmv = t.tmv, &stv = t.stv, &ctv = t.ctv;
+void SideTables::add_line_by_line(const ChordPieces& cp, const PressureTable& pressure, int m,
+                                  std::vector<double>& acc) const {
   const auto& lp = cp.lines;
-  auto run_part = [&](auto&&... args) { add_run_part(t, cp, pressure, args...); };
+  auto run_part = [&](auto&&... args) { add_run_part(cp, pressure, args...); };
   // Points outside, angles inside: the chamber index k of a line only grows with the male
   // angle, so it is updated by comparison instead of floor() at every angle.  k is the
   // largest integer with sig + k P <= (male angle) (sealed) or <= angle - tau/2 (unsealed).
@@ -894,13 +854,13 @@ LoadTable Compressor::loads(int n_angles, Derivative d, int m, bool direct,
   out.female = LoadMatrix::Zero(n_angles, 6);
   for (int side = 0; side < 2; ++side) {
     const SideTables t(*this, side, d, n_angles);
-    const ChordPieces cp = find_chord_pieces(t, node_step);
+    const ChordPieces cp = t.find_chord_pieces(node_step);
     std::vector<double> acc(6 * n_angles, 0.0);
     if (m == 0 && !direct) {
-      add_grouped_helix(t, pressure, acc);
-      add_swept_chord(t, cp, pressure, acc);
+      t.add_grouped_helix(pressure, acc);
+      t.add_swept_chord(cp, pressure, acc);
     } else {
-      add_line_by_line(t, cp, pressure, m, acc);
+      t.add_line_by_line(cp, pressure, m, acc);
     }
     LoadMatrix& res = side == 0 ? out.male : out.female;
     for (int ia = 0; ia < n_angles; ++ia) {

@@ -10,6 +10,18 @@ namespace {
 
 constexpr int N = kLength;
 
+// Gives a SUNDIALS object made by one of its *NewEmpty functions a fresh Content; on allocation
+// failure frees the object with free_empty and returns nullptr.
+template <class Content, class Object, class FreeEmpty>
+Object attach_content(Object obj, FreeEmpty free_empty) {
+  obj->content = new (std::nothrow) Content();
+  if (!obj->content) {
+    free_empty(obj);
+    return nullptr;
+  }
+  return obj;
+}
+
 // ------------------------------------------------------------------ vector
 
 struct VecContent {
@@ -32,12 +44,7 @@ N_Vector v_clone_empty(N_Vector w) {
 N_Vector v_clone(N_Vector w) {
   N_Vector v = v_clone_empty(w);
   if (!v) return nullptr;
-  v->content = new (std::nothrow) VecContent();
-  if (!v->content) {
-    N_VFreeEmpty(v);
-    return nullptr;
-  }
-  return v;
+  return attach_content<VecContent>(v, N_VFreeEmpty);
 }
 
 void v_destroy(N_Vector v) {
@@ -408,12 +415,7 @@ N_Vector new_vector(SUNContext ctx) {
   o->nvminquotientlocal = v_minquotient;
   o->nvwsqrsumlocal = v_wsqrsum;
   o->nvwsqrsummasklocal = v_wsqrsum_mask;
-  v->content = new (std::nothrow) VecContent();
-  if (!v->content) {
-    N_VFreeEmpty(v);
-    return nullptr;
-  }
-  return v;
+  return attach_content<VecContent>(v, N_VFreeEmpty);
 }
 
 SUNMatrix new_block_matrix(SUNContext ctx) {
@@ -428,12 +430,7 @@ SUNMatrix new_block_matrix(SUNContext ctx) {
   m->ops->scaleaddi = m_scaleaddi;
   m->ops->matvec = m_matvec;
   m->ops->space = m_space;
-  m->content = new (std::nothrow) BlockMatrix();
-  if (!m->content) {
-    SUNMatFreeEmpty(m);
-    return nullptr;
-  }
-  return m;
+  return attach_content<BlockMatrix>(m, SUNMatFreeEmpty);
 }
 
 BlockMatrix& block(SUNMatrix m) { return *B(m); }
@@ -449,12 +446,7 @@ SUNLinearSolver new_block_solver(SUNContext ctx) {
   s->ops->lastflag = ls_lastflag;
   s->ops->space = ls_space;
   s->ops->free = ls_free;
-  s->content = new (std::nothrow) SolverContent();
-  if (!s->content) {
-    SUNLinSolFreeEmpty(s);
-    return nullptr;
-  }
-  return s;
+  return attach_content<SolverContent>(s, SUNLinSolFreeEmpty);
 }
 
 }  // namespace screwdyn::detail::sun

@@ -6,6 +6,7 @@
 
 #include "screwdyn/errors.hpp"
 #include "screwdyn/linear_support.hpp"
+#include "screwdyn/cases.hpp"
 #include "screwdyn/rotor_system.hpp"
 
 using namespace screwdyn;
@@ -119,13 +120,6 @@ struct Sun {
   ~Sun() { SUNContext_Free(&ctx); }
 };
 
-RotorSystem paper_case() {
-  auto rb = std::make_shared<RollerBearing>(12, 6.5e-3, 6.5e-3, 39e-3, 0.0);
-  auto bb = std::make_shared<BallBearing>(13, 7.94e-3, 38.98e-3, 4.015e-3, 4.015e-3,
-                                          35.0 * kPi / 180.0, 0.0, true);
-  return RotorSystem(Rotor(2.138, 0.000441, 0.00001), 3600.0 * 2.0 * kPi / 60.0,
-                     {Support{rb, 79.5e-3}, Support{rb, -72e-3}, Support{bb, -87e-3}}, 48e-3);
-}
 }  // namespace
 
 TEST_CASE("the block Schur solver solves (I - gamma J) x = r like a dense LU") {
@@ -222,7 +216,7 @@ TEST_CASE("CVODE on the engine's kernels is as accurate as on SUNDIALS' serial v
   // (options.sundials_dense), and a tight reference run (rtol 1e-12).  The kernels change only
   // rounding, which changes the step sequence, so the two runs differ by about their error
   // against the reference (relative 1e-6 over 2 ms at rtol 1e-8) and not by more.
-  const RotorSystem s = paper_case();
+  const RotorSystem s = paper1997_system();
   Vec5 f;
   f << -612.24, 101.03, 255.80, 6.77, 41.67;
   PulseLoad pulse(f, 2e-6);

@@ -9,6 +9,7 @@
 #include "report.hpp"
 #include "screwdyn/bearing.hpp"
 #include "screwdyn/linear_support.hpp"
+#include "screwdyn/cases.hpp"
 #include "screwdyn/rotor_system.hpp"
 
 using namespace screwdyn;
@@ -42,13 +43,6 @@ double dominant_frequency(const SimulationResult& r, int dof, double fmin = 1.0)
   return (static_cast<double>(best) + (den != 0 ? 0.5 * (y0 - y2) / den : 0.0)) * df;
 }
 
-RotorSystem paper_system() {
-  auto rb = std::make_shared<RollerBearing>(12, 6.5e-3, 6.5e-3, 39e-3, 0.0);
-  auto bb = std::make_shared<BallBearing>(13, 7.94e-3, 38.98e-3, 4.015e-3, 4.015e-3,
-                                          35.0 * kPi / 180.0, 0.0, true);
-  return RotorSystem(Rotor(2.138, 0.000441, 0.000010), 3600.0 * 2 * kPi / 60.0,
-                     {Support{rb, 79.5e-3}, Support{rb, -72e-3}, Support{bb, -87e-3}}, 48e-3);
-}
 
 }  // namespace
 
@@ -80,7 +74,7 @@ void validate_dynamics(Report& r) {
   }
 
   r.section("Paper working case: Table 3 as a 2 us pulse, 3600 rpm, 0.1 s at dt = 1 us");
-  const RotorSystem s = paper_system();
+  const RotorSystem s = paper1997_system();
   Vec5 f;
   f << -612.24, 101.03, 255.80, 6.77, 41.67;
   PulseLoad pulse(f, 2e-6);

@@ -100,10 +100,9 @@ int main(int argc, char** argv) {
       const auto& p = w.params[k];
       const double t0 = thread_cpu_seconds();
       if (w.kind[k] == detail::Workspace::kRoller)
-        sink += time_roller({p.n, p.K, p.rc, p.c, p.s}, d, k, n);
+        sink += time_roller(p.roller, d, k, n);
       else
-        sink += time_ball({p.n, p.sets, p.K, p.rc, p.A, p.As, p.Ac, p.rj, p.alpha0, p.c, p.s}, d,
-                          k, n);
+        sink += time_ball(p.ball, d, k, n);
       best[k] = std::min(best[k], thread_cpu_seconds() - t0);
     }
     {
@@ -120,10 +119,7 @@ int main(int argc, char** argv) {
       const auto& pr = w.params[kroller];
       const auto& pb = w.params[kball];
       const double t0 = thread_cpu_seconds();
-      sink += time_stiffness({pr.n, pr.K, pr.rc, pr.c, pr.s},
-                             {pb.n, pb.sets, pb.K, pb.rc, pb.A, pb.As, pb.Ac, pb.rj, pb.alpha0,
-                              pb.c, pb.s},
-                             d, kroller, kball, n);
+      sink += time_stiffness(pr.roller, pb.ball, d, kroller, kball, n);
       best[ns + 1] = std::min(best[ns + 1], thread_cpu_seconds() - t0);
     }
     {

@@ -71,19 +71,36 @@ SCREWDYN_KERNEL v4d load4(const double* p) {
 }
 // the first `lanes` (1..4) values of p, the others `fill`
 SCREWDYN_KERNEL v4d load_part(const double* p, int lanes, double fill) {
-  double t[4] = {fill, fill, fill, fill};
-  for (int l = 0; l < lanes; ++l) t[l] = p[l];
-  return load4(t);
+  // (no loop: GCC makes a loop of variable count a call of memcpy)
+  return v4d{p[0], lanes > 1 ? p[1] : fill, lanes > 2 ? p[2] : fill, lanes > 3 ? p[3] : fill};
 }
 SCREWDYN_KERNEL v4d select(v4i mask, v4d a, v4d b) {  // mask ? a : b, lane by lane
   return mask ? a : b;
 }
 
+// lane by lane (compiled to one vector square root)
+SCREWDYN_KERNEL v4d sqrt4(v4d x) {
+  v4d r;
+  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(x[l]);
+  return r;
+}
+// (v0 + v1) + (v2 + v3), by one shuffle and two additions
+SCREWDYN_KERNEL double hsum(v4d v) {
+  const v4d p = v + __builtin_shuffle(v, v4i{1, 0, 3, 2});  // v0 + v1, v1 + v0, v2 + v3, ..
+  return p[0] + p[2];
+}
+SCREWDYN_KERNEL bool any(v4i m) {
+  const v4i t = m | __builtin_shuffle(m, v4i{2, 3, 0, 1});
+  return (t[0] | t[1]) != 0;
+}
+// lanes 0..lanes-1 set
+SCREWDYN_KERNEL v4i first_lanes(int lanes) { return v4i{0, 1, 2, 3} < lanes; }
+
 // x^(1/9) in four lanes: hertz::root9's algorithm lane by lane (the same operations, so the
 // same bits).  The exponent is split in floating point (no integer division), the 2^(r/9)
-// factor read per lane.  Lanes outside the range of normal numbers (and NaN, inf) fall back
-// to hertz::root9 (one test for the four lanes).
-SCREWDYN_KERNEL v4d root9_v4(v4d x) {
+// factor read per lane.  For the lanes root9_odd does not flag (root9_v4 sends those to
+// hertz::root9).
+SCREWDYN_KERNEL v4d root9_v4_normal(v4d x) {
   v4u b;
   std::memcpy(&b, &x, sizeof b);
   const v4u E = b >> 52;  // biased exponent (x > 0)
@@ -121,53 +138,88 @@ SCREWDYN_KERNEL v4d root9_v4(v4d x) {
     const v4d r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
     r = (8.0 * r + m / r8) * (1.0 / 9.0);
   }
-  v4d out = r * (sc * tr);
-  const v4i odd = (E - 23) > 2000;  // E < 23 (wraps) or E > 2023
-  if (odd[0] | odd[1] | odd[2] | odd[3])
+  return r * (sc * tr);
+}
+// The lanes root9_v4_normal does not cover: x outside the range of normal numbers, NaN, inf.
+SCREWDYN_KERNEL v4i root9_odd(v4d x) {
+  // biased exponent E < 23 or E > 2023 (and NaN: both compares false)
+  return ~((x >= 0x1p-1000) & (x < 0x1p1001));
+}
+// x^(1/9) in four lanes, every x: odd lanes by hertz::root9.
+SCREWDYN_KERNEL v4d root9_v4(v4d x) {
+  v4d out = root9_v4_normal(x);
+  const v4i odd = root9_odd(x);
+  if (any(odd))
     for (int l = 0; l < 4; ++l)
       if (odd[l]) out[l] = hertz::root9(x[l]);
   return out;
 }
 
-// lane by lane (compiled to one vector square root)
-SCREWDYN_KERNEL v4d sqrt4(v4d x) {
-  v4d r;
-  for (int l = 0; l < 4; ++l) r[l] = std::sqrt(x[l]);
-  return r;
+
+// eq (37): deflection of the rollers at angles (c, s) of the cage frame, ring displacement
+// (x, y) in that frame.
+SCREWDYN_KERNEL v4d roller_deflection(double x, double y, v4d c, v4d s, double rc) {
+  return x * c + y * s - rc;
 }
-SCREWDYN_KERNEL double hsum(v4d v) { return (v[0] + v[1]) + (v[2] + v[3]); }
-SCREWDYN_KERNEL bool any(v4i m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
-// lanes 0..lanes-1 set
-SCREWDYN_KERNEL v4i first_lanes(int lanes) { return v4i{0, 1, 2, 3} < lanes; }
+// eq (20) with n = 10/9: the load of rollers of deflection dl > 0 (lanes without load are
+// given a positive stand-in and masked by the caller); root = dl^(1/9).
+template <class KT>
+SCREWDYN_KERNEL v4d roller_law(KT K, v4d dl, v4d& root) {
+  root = root9_v4(dl);
+  return K * dl * root;
+}
+// eqs (24), (25), (20) with n = 3/2: the load of ball contacts whose curvature centres are
+// sqrt(r2) apart (A unloaded); root = delta^(1/2), inv_aj = 1/sqrt(r2) for the direction
+// cosines of eq (29).  A contact with delta <= 0 gets zero (NaN goes on).
+template <class KT>
+SCREWDYN_KERNEL v4d ball_law(KT K, KT A, v4d r2, v4d& root, v4d& inv_aj) {
+  const v4d aj = sqrt4(r2);                           // eq (25)
+  const v4d delta = aj - A;                           // eq (24)
+  const v4d dp = select(delta <= 0.0, v4d{}, delta);  // (NaN goes on)
+  root = sqrt4(dp);
+  inv_aj = 1.0 / aj;
+  return K * dp * root;
+}
 
 // Roller bearing, eqs (37)-(39) with Q = K delta^(10/9): load[0..1] and, when k is not
 // null, kxx, kxy, kyy of -d load / d (x, y).  (x, y) in the frame of the angles c, s.
 // Four rollers at a time without branches (an unloaded roller gets Q = 0); the sums are kept
 // per lane (lane l holds the rollers l, l + 4, ...) and added at the end, in a fixed order.
-template <bool Stiffness>
+template <bool Stiffness, bool Checked = false>
 SCREWDYN_KERNEL void roller(const RollerData& b, double x, double y, double* load, double* k) {
   v4d fx{}, fy{}, kxx{}, kxy{}, kyy{};
-  for (int j = 0; j < b.n; j += 4) {
-    const int lanes = std::min(4, b.n - j);
-    const v4d c = lanes == 4 ? load4(b.c + j) : load_part(b.c + j, lanes, 0.0);
-    const v4d s = lanes == 4 ? load4(b.s + j) : load_part(b.s + j, lanes, 0.0);
-    const v4d d = x * c + y * s - b.rc;  // eq (37)
+  v4i odd{};  // lanes x^(1/9) of the fast path does not cover (then the checked path runs)
+  // one group of four rollers; `exist`: the lanes that are rollers
+  auto group = [&](v4d c, v4d s, v4i exist) __attribute__((always_inline)) {
+    const v4d d = roller_deflection(x, y, c, s, b.rc);
     // loaded: delta > 0 (and NaN, which makes the load NaN), in the lanes that exist
-    v4i on = ~(d <= 0.0);
-    if (lanes < 4) on &= first_lanes(lanes);
-    if (!any(on)) continue;
+    const v4i on = ~(d <= 0.0) & exist;
+    if (!any(on)) return;
     const v4d dl = select(on, d, v4d{} + 1.0);
-    const v4d root = root9_v4(dl);                     // delta^(1/9)
-    const v4d q = select(on, b.K * dl * root, v4d{});  // eq (20), n = 10/9
-    fx -= q * c;                                       // eq (38)
-    fy -= q * s;                                       // eq (39)
+    v4d root;
+    v4d q;
+    if (Checked) {
+      q = select(on, roller_law(b.K, dl, root), v4d{});
+    } else {
+      root = root9_v4_normal(dl);  // the law of roller_law, odd lanes flagged
+      odd |= root9_odd(dl);
+      q = select(on, b.K * dl * root, v4d{});
+    }
+    fx -= q * c;  // eq (38)
+    fy -= q * s;  // eq (39)
     if (Stiffness) {
       const v4d dq = select(on, (10.0 / 9.0) * b.K * root, v4d{});
       kxx += dq * c * c;
       kxy += dq * c * s;
       kyy += dq * s * s;
     }
-  }
+  };
+  int j = 0;
+  for (; j + 4 <= b.n; j += 4) group(load4(b.c + j), load4(b.s + j), ~v4i{});
+  if (j < b.n)
+    group(load_part(b.c + j, b.n - j, 0.0), load_part(b.s + j, b.n - j, 0.0),
+          first_lanes(b.n - j));
+  if (!Checked && any(odd)) return roller<Stiffness, true>(b, x, y, load, k);
   load[0] = hsum(fx);
   load[1] = hsum(fy);
   if (Stiffness) {
@@ -175,6 +227,42 @@ SCREWDYN_KERNEL void roller(const RollerData& b, double x, double y, double* loa
     k[1] = hsum(kxy);
     k[2] = hsum(kyy);
   }
+}
+
+// Ball geometry of a group of four balls (cage-frame angles c, s; `exist`: the lanes that are balls):
+// the axial and radial parts of the curvature-centre distance before the set's offset
+// (eqs 26, 27) and the balls that can touch at all.
+struct BallGroup {
+  v4d dz, v;
+  v4i base;
+};
+SCREWDYN_KERNEL BallGroup ball_group(const BallData& b, double x, double y, double z, double th,
+                                     double ph, v4d c, v4d s, v4i exist) {
+  BallGroup g;
+  g.dz = z + b.rj * (th * s - ph * c);  // eq (26)
+  const v4d dr = x * c + y * s - b.rc;  // eq (27)
+  g.v = b.Ac + dr;
+  // The inner race pushes a ball outwards: a contact has a positive radial component
+  // (|loaded angle| < 90 degrees); a negative v is the inner ring moved away from this
+  // ball, no contact (without this test a clearance larger than 2 A cos a0 made every ball
+  // touch at rest).
+  g.base = (g.v > 0.0) & exist;
+  return g;
+}
+// the axial component u of contact set `Set` (0: +alpha0 side, 1: -alpha0 side)
+template <int Set>
+SCREWDYN_KERNEL v4d ball_u(const BallData& b, v4d dz) {
+  return (Set == 0 ? b.As : -b.As) + dz;
+}
+// below this squared distance sqrt(u^2 + v^2) - A is negative whatever the rounding
+SCREWDYN_KERNEL double ball_a2_clear(const BallData& b) { return b.A * b.A * (1.0 - 1e-12); }
+// the contacts of a set that can carry load (r2 = u^2 + v^2)
+// (sided: alpha0 != 0, a set at +-alpha0 is a raceway arc on one side of the groove)
+template <int Set>
+SCREWDYN_KERNEL v4i ball_on(const BallGroup& g, bool sided, v4d u, v4d r2, double a2_clear) {
+  const v4i on = g.base & ~(r2 < a2_clear);  // else certainly no contact (NaN goes on)
+  if (!sided) return on;
+  return on & (Set == 0 ? (u > 0.0) : (u < 0.0));
 }
 
 // Ball bearing with one or two contact sets, eqs (24)-(34) with Q = K delta^(3/2): load
@@ -189,36 +277,18 @@ SCREWDYN_KERNEL void ball(const BallData& b, const double* d, double* load, doub
   // the upper triangle of K: (0,0) (0,1) (1,1) (2,2) (2,3) (2,4) (3,3) (3,4) (4,4) (0,2)
   // (0,3) (0,4) (1,2) (1,3) (1,4)
   v4d kc[15] = {};
-  // below this squared distance sqrt(u^2 + v^2) - A is negative whatever the rounding
-  const double a2_clear = b.A * b.A * (1.0 - 1e-12);
-  for (int j = 0; j < b.n; j += 4) {
-    const int lanes = std::min(4, b.n - j);
-    const v4d c = lanes == 4 ? load4(b.c + j) : load_part(b.c + j, lanes, 0.0);
-    const v4d s = lanes == 4 ? load4(b.s + j) : load_part(b.s + j, lanes, 0.0);
-    const v4d dz = z + b.rj * (th * s - ph * c);  // eq (26)
-    const v4d dr = x * c + y * s - b.rc;          // eq (27)
-    const v4d v = b.Ac + dr;
-    // The inner race pushes a ball outwards: a contact has a positive radial component
-    // (|loaded angle| < 90 degrees); a negative v is the inner ring moved away from this
-    // ball, no contact (without this test a clearance larger than 2 A cos a0 made every ball
-    // touch at rest).
-    v4i base = v > 0.0;
-    if (lanes < 4) base &= first_lanes(lanes);
+  const double a2_clear = ball_a2_clear(b);
+  const bool sided = b.alpha0 != 0.0;
+  // one group of four balls; `exist`: the lanes that are balls
+  auto group = [&](v4d c, v4d s, v4i exist) __attribute__((always_inline)) {
+    const BallGroup g = ball_group(b, x, y, z, th, ph, c, s, exist);
+    const v4d v = g.v;
     v4d fu{}, fv{}, huu{}, huv{}, hvv{};  // both sets of each ball
-    for (int set = 0; set < b.sets; ++set) {
-      const v4d u = (set == 0 ? b.As : -b.As) + dz;
-      v4i on = base;
-      // a set at +-alpha0 is a raceway arc on one side of the groove
-      if (b.alpha0 != 0.0) on &= set == 0 ? (u > 0.0) : (u < 0.0);
-      const v4d r2 = u * u + v * v;
-      on &= ~(r2 < a2_clear);  // else certainly no contact (NaN goes on)
-      if (!any(on)) continue;
-      const v4d aj = sqrt4(select(on, r2, v4d{} + 1.0));  // eq (25)
-      const v4d delta = aj - b.A;                                     // eq (24)
-      const v4d dp = select(delta <= 0.0, v4d{}, delta);              // (NaN goes on)
-      const v4d root = sqrt4(dp);
-      const v4d q = b.K * dp * root;  // eq (20), n = 3/2
-      const v4d inv_aj = 1.0 / aj;
+    // one contact set (its u and the contacts that can carry load)
+    auto contact = [&](v4d u, v4d r2, v4i on) __attribute__((always_inline)) {
+      if (!any(on)) return;
+      v4d root, inv_aj;
+      const v4d q = ball_law(b.K, b.A, select(on, r2, v4d{} + 1.0), root, inv_aj);
       const v4d nu = u * inv_aj, nv = v * inv_aj;  // sin, cos alpha_j, eq (29)
       fu += select(on, q * nu, v4d{});
       fv += select(on, q * nv, v4d{});
@@ -229,6 +299,16 @@ SCREWDYN_KERNEL void ball(const BallData& b, const double* d, double* load, doub
         huv += select(on, (dq - qa) * nu * nv, v4d{});
         hvv += select(on, dq * nv * nv + qa * (1.0 - nv * nv), v4d{});
       }
+    };
+    {
+      const v4d u = ball_u<0>(b, g.dz);
+      const v4d r2 = u * u + v * v;
+      contact(u, r2, ball_on<0>(g, sided, u, r2, a2_clear));
+    }
+    if (b.sets == 2) {
+      const v4d u = ball_u<1>(b, g.dz);
+      const v4d r2 = u * u + v * v;
+      contact(u, r2, ball_on<1>(g, sided, u, r2, a2_clear));
     }
     fx -= fv * c;          // eq (30)
     fy -= fv * s;          // eq (31)
@@ -255,7 +335,12 @@ SCREWDYN_KERNEL void ball(const BallData& b, const double* d, double* load, doub
       kc[13] += huv * s * gu3;
       kc[14] += huv * s * gu4;
     }
-  }
+  };
+  int j = 0;
+  for (; j + 4 <= b.n; j += 4) group(load4(b.c + j), load4(b.s + j), ~v4i{});
+  if (j < b.n)
+    group(load_part(b.c + j, b.n - j, 0.0), load_part(b.s + j, b.n - j, 0.0),
+          first_lanes(b.n - j));
   load[0] = hsum(fx);
   load[1] = hsum(fy);
   load[2] = hsum(fz);

@@ -62,6 +62,7 @@ class CvodeRun {
     jumps.erase(std::unique(jumps.begin(), jumps.end()), jumps.end());
     std::size_t next_jump = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const detail::DivergenceGuard guard(sys_, o_);
 
     Vec5 q, v;
     get_state(q, v);
@@ -90,7 +91,7 @@ class CvodeRun {
           if (t >= tout * (1.0 - 1e-14)) break;
         }
         get_state(q, v);
-        sys_.check_divergence(tout, q, v, o_);
+        if (!guard.clear(q, v)) sys_.check_divergence(tout, q, v, o_);
         record(rec, tout, q, v);
         if ((i & 255) == 0) {
           const double el =

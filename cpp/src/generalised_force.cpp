@@ -42,7 +42,7 @@ SCREWDYN_KERNEL Vec5 force(const RotorSystem& s, Workspace& w, const Vec5& q, Ma
       const Workspace::KernelParams& p = w.params[k];
       const double dp0 = c * d0 + sn * d1, dp1 = -sn * d0 + c * d1;
       if (kind == Workspace::kRoller) {
-        const kernels::RollerData kd{p.n, p.K, p.rc, p.c, p.s};
+        const kernels::RollerData& kd = p.roller;
         double fl[2], kl[3];
         if (Stiffness)
           kernels::roller<true>(kd, dp0, dp1, fl, kl);
@@ -60,8 +60,7 @@ SCREWDYN_KERNEL Vec5 force(const RotorSystem& s, Workspace& w, const Vec5& q, Ma
           kk(0, 1) = kk(1, 0) = c * sn * (a - e) + (c * c - sn * sn) * bxy;
         }
       } else {
-        const kernels::BallData kd{p.n, p.sets, p.K, p.rc, p.A, p.As, p.Ac, p.rj, p.alpha0,
-                                   p.c, p.s};
+        const kernels::BallData& kd = p.ball;
         const double dp[5] = {dp0, dp1, q2, c * q3 + sn * q4, -sn * q3 + c * q4};
         double fl[5];
         if (Stiffness) {

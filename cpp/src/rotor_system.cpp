@@ -200,21 +200,16 @@ void detail::Workspace::init(const RotorSystem& s, bool all) {
   for (std::size_t k = 0; k < ns; ++k) {
     const Bearing& b = *sup[k].bearing;
     KernelParams& p = params[k];
-    p.n = b.n_elements();
-    p.K = b.deflection_constant();
-    p.rc = b.radial_clearance();
-    p.c = b.base_cos().data();
-    p.s = b.base_sin().data();
     if (dynamic_cast<const RollerBearing*>(&b)) {
       kind[k] = kRoller;
+      p.roller = {b.n_elements(), b.deflection_constant(), b.radial_clearance(),
+                  b.base_cos().data(), b.base_sin().data()};
     } else if (const auto* bb = dynamic_cast<const BallBearing*>(&b)) {
       kind[k] = kBall;
-      p.sets = bb->n_sets();
-      p.A = bb->curvature_centre_distance();
-      p.As = bb->axial_offset();
-      p.Ac = bb->radial_offset();
-      p.rj = bb->inner_centre_radius();
-      p.alpha0 = bb->nominal_contact_angle();
+      p.ball = {b.n_elements(),        bb->n_sets(),           b.deflection_constant(),
+                b.radial_clearance(),  bb->curvature_centre_distance(),
+                bb->axial_offset(),    bb->radial_offset(),    bb->inner_centre_radius(),
+                bb->nominal_contact_angle(), b.base_cos().data(), b.base_sin().data()};
     }
     for (std::size_t j = 0; j < k; ++j)
       if (same_as[j] < 0 && sup[j].bearing == sup[k].bearing &&
@@ -593,6 +588,19 @@ void RotorSystem::check_divergence(double t, const Vec5& q, const Vec5& v,
   }
 }
 
+detail::DivergenceGuard::DivergenceGuard(const RotorSystem& s, const SimulationOptions& o)
+    : max_displacement_(o.max_displacement) {
+  for (const auto& sp : s.supports()) {
+    const Bearing& b = *sp.bearing;
+    // RollerBearing and BallBearing are final and keep Bearing::deflection_bound
+    const bool plain = dynamic_cast<const RollerBearing*>(&b) || dynamic_cast<const BallBearing*>(&b);
+    supports_.push_back({sp.position, 0.5 * b.pitch_diameter(),
+                         b.radial_clearance() + o.max_deflection_ratio * b.element_diameter(),
+                         plain ? nullptr : &b});
+    zmax_ = std::max(zmax_, std::abs(sp.position));
+  }
+}
+
 namespace {
 
 void check_options(const SimulationOptions& o) {
@@ -710,6 +718,7 @@ SimulationResult RotorSystem::simulate_average_acceleration(const Load& load,
   const Mat5 G = c.any ? Mat5(gyroscopic_matrix() + c.total) : gyroscopic_matrix();
   const Mat5 M = mass_matrix();
   std::vector<Vec5> scratch;
+  const detail::DivergenceGuard guard(*this, o);
   const auto t_start = std::chrono::steady_clock::now();
   // G v from the nonzero entries of G, row by row (the gyroscopic matrix has two; damping
   // may fill it)
@@ -817,7 +826,7 @@ SimulationResult RotorSystem::simulate_average_acceleration(const Load& load,
         r.stats.rhs_evals++;
         a = minv_.cwiseProduct(fb + applied_force(load, t) - G * v);
       }
-      check_divergence(t, q, v, o);
+      if (!guard.clear(q, v)) check_divergence(t, q, v, o);
       if (n % o.record_every == 0 || n == nsteps) {
         if (newton) detail::generalised_force(*this, w, q, nullptr);  // local loads at q
         rec.push(t, q, v, detail::with_damping(*this, c, w.local, v, scratch));

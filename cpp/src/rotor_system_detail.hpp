@@ -1,9 +1,12 @@
 // Internals shared by the integrators of RotorSystem (not part of the public API).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
+#include "bearing_kernels.hpp"
 #include "screwdyn/rotor_system.hpp"
 
 namespace screwdyn::detail {
@@ -38,10 +41,8 @@ struct Workspace {
   std::vector<int> kind;
   // constants of the roller and ball kernels (no virtual calls per evaluation)
   struct KernelParams {
-    int n = 0, sets = 0;
-    double K = 0, rc = 0, A = 0, As = 0, Ac = 0, rj = 0, alpha0 = 0;
-    const double* c = nullptr;  // cos, sin of 2 pi j / Z
-    const double* s = nullptr;
+    kernels::RollerData roller{};  // of a kRoller support
+    kernels::BallData ball{};      // of a kBall support
   };
   std::vector<KernelParams> params;
   std::vector<double> cos_cage, sin_cage;  // of each support's cage angle at `time`
@@ -67,6 +68,48 @@ struct Workspace {
 };
 
 Vec5 generalised_force(const RotorSystem& s, Workspace& w, const Vec5& q, Mat5* K);
+
+// A quick sufficient test that RotorSystem::check_divergence passes, built once per run: the
+// same three tests (a finite state, no drift beyond max_displacement, no support whose
+// deflection bound exceeds its clearance plus max_deflection_ratio of its element diameter)
+// with upper bounds that need no square root and, for roller and ball bearings, no virtual
+// call: |a| + |b| for the Euclidean norms of Bearing::deflection_bound, a bound of every
+// station's drift by the largest station distance.  When it says no, the caller runs
+// check_divergence, which decides (so a run fails exactly where it failed before).
+class DivergenceGuard {
+ public:
+  DivergenceGuard(const RotorSystem& s, const SimulationOptions& o);
+  // true: check_divergence(t, q, v, o) certainly passes
+  bool clear(const Vec5& q, const Vec5& v) const {
+    for (int i = 0; i < 5; ++i)
+      if (!(std::abs(q[i]) <= kHuge && std::abs(v[i]) <= kHuge)) return false;
+    const double tilt = std::abs(q[3]) + std::abs(q[4]);
+    if (max_displacement_ > 0.0) {
+      const double xy = std::max(std::abs(q[0]), std::abs(q[1])) + zmax_ * tilt;
+      if (std::max(xy, std::abs(q[2])) * kMargin > max_displacement_) return false;
+    }
+    for (const Support& s : supports_) {
+      const double d0 = q[0] + s.z * q[4], d1 = q[1] - s.z * q[3];
+      if (s.bearing) {
+        if (s.bearing->deflection_bound(station(s.z, q)) > s.threshold) return false;
+      } else if ((std::abs(d0) + std::abs(d1) + std::abs(q[2]) + s.half_dm * tilt) * kMargin >
+                 s.threshold) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  static constexpr double kHuge = 1.7976931348623157e308;  // finite
+  static constexpr double kMargin = 1.0 + 1e-12;           // covers the bounds' round-off
+  struct Support {
+    double z, half_dm, threshold;
+    const Bearing* bearing;  // null: Bearing::deflection_bound itself (roller, ball)
+  };
+  std::vector<Support> supports_;
+  double zmax_ = 0.0, max_displacement_ = 0.0;
+};
 
 // Each support's load on the rotor with its viscous part, -C_k (station velocity), added
 // (a copy of local when the run is damped, local itself otherwise).

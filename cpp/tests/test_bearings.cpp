@@ -1,8 +1,11 @@
 // C++ unit tests of the bearing models (each names its oracle).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "bearing_kernels.hpp"  // cpp/src: the four-lane root
@@ -166,4 +169,90 @@ TEST_CASE("clearance: slack at the centre up to the groove conformity limit, ref
   }
   CHECK_THROWS_AS(paper1997_qj205(true, limit * 1.000001), InvalidArgument);
   CHECK_THROWS_AS(paper1997_qj205(true, 1e-3), InvalidArgument);
+}
+
+namespace {
+// A scalar transcription of eqs (24)-(34) and (37)-(39) (the oracle of the test below): one
+// element at a time, one branch per contact, no lanes, no masks.  It shares the equations
+// with the kernels, not their four-lane code (groups, tails, masks, skipped groups, sums).
+Vec5 scalar_loads(const Bearing& b, const Vec5& d, double cage) {
+  ElementTrig t;
+  b.element_trig(cage, t);
+  Vec5 f = Vec5::Zero();
+  const double K = b.deflection_constant(), rc = b.radial_clearance();
+  if (const auto* rb = dynamic_cast<const RollerBearing*>(&b)) {
+    (void)rb;
+    for (int j = 0; j < b.n_elements(); ++j) {
+      const double delta = d[0] * t.c[j] + d[1] * t.s[j] - rc;  // eq (37)
+      if (!(delta > 0.0)) continue;
+      const double q = K * std::pow(delta, 10.0 / 9.0);  // eq (20)
+      f[0] -= q * t.c[j];                                // eq (38)
+      f[1] -= q * t.s[j];                                // eq (39)
+    }
+    return f;
+  }
+  const auto& bb = dynamic_cast<const BallBearing&>(b);
+  const double A = bb.curvature_centre_distance(), As = bb.axial_offset(),
+               Ac = bb.radial_offset(), rj = bb.inner_centre_radius();
+  const bool sided = bb.nominal_contact_angle() != 0.0;
+  for (int j = 0; j < b.n_elements(); ++j) {
+    const double c = t.c[j], s = t.s[j];
+    const double dz = d[2] + rj * (d[3] * s - d[4] * c);  // eq (26)
+    const double v = Ac + d[0] * c + d[1] * s - rc;       // eq (27)
+    if (!(v > 0.0)) continue;
+    for (int set = 0; set < bb.n_sets(); ++set) {
+      const double u = (set == 0 ? As : -As) + dz;
+      if (sided && !(set == 0 ? u > 0.0 : u < 0.0)) continue;
+      const double aj = std::hypot(u, v);  // eq (25)
+      const double delta = aj - A;         // eq (24)
+      if (!(delta > 0.0)) continue;
+      const double q = K * std::pow(delta, 1.5);
+      const double fu = q * u / aj, fv = q * v / aj;  // eq (29)
+      f[0] -= fv * c;                                 // eqs (30)-(34)
+      f[1] -= fv * s;
+      f[2] -= fu;
+      f[3] -= rj * fu * s;
+      f[4] += rj * fu * c;
+    }
+  }
+  return f;
+}
+}  // namespace
+
+TEST_CASE("four-lane kernels agree with a scalar transcription of eqs (24)-(39)") {
+  // Oracle: scalar_loads above (shares the equations, not the vector code).  Element counts
+  // with every tail (1, 2, 3 lanes and none), one and two contact sets, angular and radial
+  // contact, with and without clearance; random displacements that load some elements.
+  const BallBearing q = qj205();
+  std::vector<std::shared_ptr<Bearing>> bs;
+  for (int n : {5, 9, 12, 13, 14}) {
+    bs.push_back(std::make_shared<RollerBearing>(n, 6.5e-3, 7e-3, 38.5e-3, 20e-6));
+    for (double a : {0.0, 0.3})
+      for (bool four : {false, true})
+        if (!(four && a == 0.0))
+          bs.push_back(std::make_shared<BallBearing>(n, q.element_diameter(), q.pitch_diameter(),
+                                                     q.inner_groove_radius(),
+                                                     q.outer_groove_radius(), a, 5e-6, four));
+  }
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() {  // xorshift, deterministic
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  int loaded = 0;
+  for (const auto& b : bs)
+    for (int trial = 0; trial < 40; ++trial) {
+      Vec5 d;
+      for (int i = 0; i < 3; ++i) d[i] = (2.0 * uniform() - 1.0) * 60e-6;
+      for (int i = 3; i < 5; ++i) d[i] = (2.0 * uniform() - 1.0) * 2e-3;
+      const double cage = 6.283185307179586 * uniform();
+      const Vec5 ref = scalar_loads(*b, d, cage);
+      const Vec5 got = b->loads(d, cage);
+      const double scale = std::max(ref.head<3>().cwiseAbs().maxCoeff(), 1e-30);
+      for (int i = 0; i < 5; ++i) CHECK(std::abs(got[i] - ref[i]) <= 1e-12 * scale * (i < 3 ? 1 : 0.05));
+      if (ref.head<3>().cwiseAbs().maxCoeff() > 0.0) ++loaded;
+    }
+  CHECK(loaded > static_cast<int>(bs.size()) * 20);  // the test is not vacuous
 }

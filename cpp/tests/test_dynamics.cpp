@@ -2,11 +2,15 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "screwdyn/errors.hpp"
 #include "screwdyn/linear_support.hpp"
 #include "screwdyn/cases.hpp"
+#include "rotor_system_detail.hpp"  // cpp/src: the divergence guard
+#include "screwdyn/mounting.hpp"
 #include "screwdyn/rotor_system.hpp"
 
 using namespace screwdyn;
@@ -253,5 +257,56 @@ TEST_CASE("CVODE on the engine's kernels is as accurate as on SUNDIALS' serial v
       if (n == NonlinearSolver::FixedPoint) CHECK(a.stats.jacobian_evals == 0);
       if (n == NonlinearSolver::Newton) CHECK(a.stats.jacobian_evals > 0);
     }
+  }
+}
+
+TEST_CASE("the divergence guard clears only states check_divergence passes") {
+  // Oracle: RotorSystem::check_divergence itself (the guard is a sufficient test of it; when
+  // the guard clears a state, the full check must pass).  Two systems: the paper's (roller
+  // and ball bearings, no virtual call in the guard) and one on a linear support and a
+  // mirrored ball bearing (virtual deflection bounds).  States from 1e-9 to 1e-2 (log-uniform
+  // magnitudes, random signs), some NaN and inf.
+  const RotorSystem paper = paper1997_system();
+  Vec5 kd;
+  kd << 1e7, 1e7, 1e7, 1e4, 1e4;
+  const RotorSystem mixed(
+      Rotor(2.0, 4e-3, 1e-3), 1000.0,
+      {Support{std::make_shared<LinearSupport>(Mat5(kd.asDiagonal())), -0.05},
+       Support{std::make_shared<FacingBearing>(paper.supports()[2].bearing, -1), 0.06}},
+      0.0);
+  SimulationOptions o;
+  o.t_end = 1e-3;
+  std::uint64_t state = 99;
+  auto uniform = [&state]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  for (const RotorSystem* s : {&paper, &mixed}) {
+    const detail::DivergenceGuard guard(*s, o);
+    int cleared = 0, refused = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      Vec5 q, v;
+      for (int i = 0; i < 5; ++i) {
+        q[i] = (uniform() < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -9.0 + 7.0 * uniform());
+        v[i] = (uniform() < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -3.0 + 4.0 * uniform());
+      }
+      if (trial % 97 == 0) q[trial % 5] = std::numeric_limits<double>::quiet_NaN();
+      if (trial % 89 == 0) v[trial % 5] = std::numeric_limits<double>::infinity();
+      bool threw = false;
+      try {
+        s->check_divergence(1e-4, q, v, o);
+      } catch (const SolverError&) {
+        threw = true;
+      }
+      if (guard.clear(q, v)) {
+        ++cleared;
+        CHECK_FALSE(threw);
+      }
+      if (threw) ++refused;
+    }
+    CHECK(cleared > 400);  // neither side vacuous
+    CHECK(refused > 400);
   }
 }

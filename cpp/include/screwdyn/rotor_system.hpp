@@ -189,10 +189,13 @@ class RotorSystem {
 
   SimulationResult simulate(const Load& load, const SimulationOptions& options,
                             const PollFn& poll = PollFn()) const;
+  // Throws SolverError when the state at time t is not finite, has drifted beyond
+  // o.max_displacement, or deflects a rolling element by more than o.max_deflection_ratio of
+  // its diameter (the integrators' per-step test).
+  void check_divergence(double t, const Vec5& q, const Vec5& v, const SimulationOptions& o) const;
 
  private:
   friend class CvodeRun;
-  void check_divergence(double t, const Vec5& q, const Vec5& v, const SimulationOptions& o) const;
   // Before a run: every loaded direction resisted (else SolverError naming it).
   void check_supported(const Load& load, const SimulationOptions& o) const;
   SimulationResult simulate_average_acceleration(const Load& load, const SimulationOptions& o,

@@ -9,8 +9,11 @@ jobs=$(nproc 2>/dev/null || echo 2)
 . scripts/ccache-env.sh
 if ! command -v valgrind >/dev/null; then echo "valgrind not installed"; exit 1; fi
 echo "== builds: AddressSanitizer + UndefinedBehaviorSanitizer, and Release for valgrind =="
+# The sanitizer build compiles the bearing kernels for baseline x86-64 only
+# (SCREWDYN_NO_CLONES), so the C++ tests also run the code path of CPUs without AVX2; the
+# Release build (valgrind) and the Python tests run the x86-64-v3 clone this machine selects.
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREWDYN_SANITIZE=ON \
-      -DSCREWDYN_TESTS=ON -DSCREWDYN_PYTHON=OFF >/dev/null
+      -DCMAKE_CXX_FLAGS=-DSCREWDYN_NO_CLONES -DSCREWDYN_TESTS=ON -DSCREWDYN_PYTHON=OFF >/dev/null
 cmake --build build/asan -j "$jobs"
 cmake -S . -B build/ctest -G Ninja -DCMAKE_BUILD_TYPE=Release -DSCREWDYN_TESTS=ON \
       -DSCREWDYN_PYTHON=OFF >/dev/null

@@ -96,9 +96,10 @@ SCREWDYN_KERNEL bool any(v4i m) {
 // lanes 0..lanes-1 set
 SCREWDYN_KERNEL v4i first_lanes(int lanes) { return v4i{0, 1, 2, 3} < lanes; }
 
-// x^(1/9) in four lanes: hertz::root9's algorithm lane by lane (the same operations, so the
-// same bits).  The exponent is split in floating point (no integer division), the 2^(r/9)
-// factor read per lane.  For the lanes root9_odd does not flag (root9_v4 sends those to
+// x^(1/9) in four lanes: hertz::root9's algorithm lane by lane (the same exact exponent split
+// k, r and the same floating-point operations on the mantissa, so the same bits).  The
+// exponent is split in floating point (no integer division), the 2^(r/9) factor read per
+// lane.  For the lanes root9_odd does not flag (root9_v4 sends those to
 // hertz::root9).
 SCREWDYN_KERNEL v4d root9_v4_normal(v4d x) {
   v4u b;
@@ -110,13 +111,13 @@ SCREWDYN_KERNEL v4d root9_v4_normal(v4d x) {
   const v4u eb = E | 0x4330000000000000ull;
   v4d ed;
   std::memcpy(&ed, &eb, sizeof ed);
-  const v4d e = (ed - 4503599627370496.0) - 1023.0;  // unbiased exponent, exact
-  // k = floor(e / 9): (e + 9000)/9 is an integer plus f/9, f = 0..8; less 4/9 and rounded to
-  // nearest (add and subtract 1.5 * 2^52) it gives the integer.  The product with the
-  // rounded 1/9 is off by < 1e-12, far inside the 1/18 margin, so k is exact.
-  const v4d qd = (e + 9000.0) * (1.0 / 9.0);
-  const v4d kd = (((qd - 4.0 / 9.0) + 6755399441055744.0) - 6755399441055744.0) - 1000.0;
-  const v4d rd = e - 9.0 * kd;  // 0..8
+  const v4d Ed = ed - 4503599627370496.0;  // biased exponent E, exact
+  // k = floor(e / 9) with e = E - 1023, r = e - 9 k = 0..8: (e - 4) / 9 = k + (r - 4) / 9 is
+  // within 4/9 of k, so rounding it to nearest (add and subtract 1.5 * 2^52) gives k.  The
+  // product with the rounded 1/9 is off by < 1e-13, far inside the 1/18 margin: k is exact.
+  const v4d xd = Ed * (1.0 / 9.0) - 1027.0 / 9.0;
+  const v4d kd = (xd + 6755399441055744.0) - 6755399441055744.0;
+  const v4d rd = (Ed - 1023.0) - 9.0 * kd;  // 0..8
   const v4d rb = rd + 4503599627370496.0;
   v4u ri;
   std::memcpy(&ri, &rb, sizeof ri);

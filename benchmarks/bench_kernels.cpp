@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   }
   int kroller = -1, kball = -1;
   for (int k = 0; k < ns; ++k) (w.kind[k] == detail::Workspace::kRoller ? kroller : kball) = k;
-  std::vector<double> best(ns + 3, 1e300);
+  std::vector<double> best(ns + 4, 1e300);
   double sink = 0;
   for (int rep = 0; rep < reps; ++rep) {
     for (int k = 0; k < ns; ++k) {
@@ -116,6 +116,17 @@ int main(int argc, char** argv) {
       best[ns] = std::min(best[ns], thread_cpu_seconds() - t0);
     }
     {
+      detail::Workspace w2;
+      w2.init(s, false);
+      Mat5 K;
+      const double t0 = thread_cpu_seconds();
+      for (long i = 0; i < n; ++i) {
+        w2.step_to(s, i, o.dt);
+        sink += detail::generalised_force(s, w2, r.displacement.row(i).transpose(), &K)[0] + K(0, 0);
+      }
+      best[ns + 3] = std::min(best[ns + 3], thread_cpu_seconds() - t0);
+    }
+    {
       const auto& pr = w.params[kroller];
       const auto& pb = w.params[kball];
       const double t0 = thread_cpu_seconds();
@@ -136,6 +147,8 @@ int main(int argc, char** argv) {
                 name[w.kind[k] == detail::Workspace::kRoller ? 0 : 1], best[k] / n * 1e9);
   std::printf("  generalised force (3 supports + cage update) %7.1f ns per evaluation\n",
               best[ns] / n * 1e9);
+  std::printf("  generalised force with stiffness (Newton, CVODE's Jacobian) %7.1f ns\n",
+              best[ns + 3] / n * 1e9);
   std::printf("  loads + stiffness, one roller + the ball      %7.1f ns\n",
               best[ns + 1] / n * 1e9);
   std::printf("  whole run %.2f ms = %.1f ns per step (%ld evaluations)  [%g]\n",

@@ -13,6 +13,49 @@ namespace screwdyn::detail {
 
 namespace {
 
+// K += M^T k M for a roller or ball support, M = T_c S: S the station map of eqs (46)-(48)
+// (x + z phi, y - z theta, z, theta, phi), T_c = diag(R, 1, R) the turn into the cage frame
+// (R = [[c, s], [-s, c]]); k the support's stiffness in its cage frame, symmetric, its upper
+// triangle in the row-major k[25], nonzero only in its first n rows and columns (2: roller,
+// 5: ball).  The same product as T^T (T_c^T k T_c) T by dense 5x5 matrices, from the columns
+// of M (at most four nonzeros each), so about 160 multiply-adds for a ball and 50 for a
+// roller instead of 500 (the sums in another order: round-off only).
+template <int N>
+SCREWDYN_KERNEL void add_support_stiffness(Mat5& K, const double* k, double c, double sn,
+                                           double z) {
+  // column j of M: rows row[j][0..cnt[j]) with values val[j][..]
+  static constexpr int row[5][4] = {{0, 1}, {0, 1}, {2}, {0, 1, 3, 4}, {0, 1, 3, 4}};
+  static constexpr int cnt[5] = {2, 2, 1, 4, 4};
+  const double val[5][4] = {{c, -sn},
+                            {sn, c},
+                            {1.0},
+                            {-z * sn, -z * c, c, -sn},
+                            {z * c, -z * sn, sn, c}};
+  auto kk = [k](int a, int b) { return a <= b ? k[5 * a + b] : k[5 * b + a]; };
+  double P[N][5];  // k M, rows 0..N-1 (the others are zero)
+#pragma GCC unroll 5
+  for (int j = 0; j < 5; ++j)
+#pragma GCC unroll 5
+    for (int i = 0; i < N; ++i) {
+      double acc = 0.0;
+#pragma GCC unroll 4
+      for (int t = 0; t < cnt[j]; ++t)
+        if (row[j][t] < N) acc += kk(i, row[j][t]) * val[j][t];
+      P[i][j] = acc;
+    }
+#pragma GCC unroll 5
+  for (int i = 0; i < 5; ++i)
+#pragma GCC unroll 5
+    for (int j = i; j < 5; ++j) {
+      double acc = 0.0;
+#pragma GCC unroll 4
+      for (int t = 0; t < cnt[i]; ++t)
+        if (row[i][t] < N) acc += val[i][t] * P[row[i][t]][j];
+      K(i, j) += acc;
+      if (j != i) K(j, i) += acc;
+    }
+}
+
 // One body for the loads alone and for loads with stiffness (Stiffness: K is not null), each
 // compiled into its own function, so the loads-only path carries no stiffness code.
 template <bool Stiffness>
@@ -52,12 +95,8 @@ SCREWDYN_KERNEL Vec5 force(const RotorSystem& s, Workspace& w, const Vec5& q, Ma
         out[1] = sn * fl[0] + c * fl[1];
         out[2] = out[3] = out[4] = 0.0;
         if (Stiffness) {
-          // R K' R^T of the 2x2 block, R = [[c, -s], [s, c]]
-          const double a = kl[0], bxy = kl[1], e = kl[2];
-          kk.setZero();
-          kk(0, 0) = c * c * a - 2.0 * c * sn * bxy + sn * sn * e;
-          kk(1, 1) = sn * sn * a + 2.0 * c * sn * bxy + c * c * e;
-          kk(0, 1) = kk(1, 0) = c * sn * (a - e) + (c * c - sn * sn) * bxy;
+          const double k2[25] = {kl[0], kl[1], 0, 0, 0, 0, kl[2]};  // upper triangle, 2x2
+          add_support_stiffness<2>(*K, k2, c, sn, z);
         }
       } else {
         const kernels::BallData& kd = p.ball;
@@ -66,15 +105,7 @@ SCREWDYN_KERNEL Vec5 force(const RotorSystem& s, Workspace& w, const Vec5& q, Ma
         if (Stiffness) {
           double kl[25] = {};
           kernels::ball<true>(kd, dp, fl, kl);
-          Mat5 kc;
-          for (int i = 0; i < 5; ++i)
-            for (int j = i; j < 5; ++j) kc(i, j) = kc(j, i) = kl[5 * i + j];
-          Mat5 T = Mat5::Zero();
-          T(0, 0) = T(1, 1) = T(3, 3) = T(4, 4) = c;
-          T(0, 1) = T(3, 4) = sn;
-          T(1, 0) = T(4, 3) = -sn;
-          T(2, 2) = 1.0;
-          kk.noalias() = T.transpose() * kc * T;
+          add_support_stiffness<5>(*K, kl, c, sn, z);
         } else {
           kernels::ball<false>(kd, dp, fl, nullptr);
         }
@@ -91,7 +122,7 @@ SCREWDYN_KERNEL Vec5 force(const RotorSystem& s, Workspace& w, const Vec5& q, Ma
     f2 += out[2];
     f3 += out[3] - z * out[1];
     f4 += out[4] + z * out[0];
-    if (Stiffness) *K += station_congruence(z, kk);
+    if (Stiffness && kind == Workspace::kOther) *K += station_congruence(z, kk);
   }
   Vec5 f;
   f << f0, f1, f2, f3, f4;

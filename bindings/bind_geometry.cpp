@@ -85,6 +85,16 @@ void bind_geometry(py::module_& m) {
           },
           py::arg("x"), py::arg("y"), py::arg("lobes"),
           "One lobe as counter-clockwise Cartesian points (m); must be single-valued in polar form.")
+      .def(py::pickle(
+          [](const Profile& p) {
+            return py::make_tuple(to_array(p.theta()), to_array(p.radius()), p.lobes());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 3) throw std::invalid_argument("Profile: bad pickle state");
+            return Profile(as_vec(t[0].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(), "theta"),
+                           as_vec(t[1].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(), "radius"),
+                           t[2].cast<int>());
+          }))
       .def_property_readonly("theta", [](const Profile& p) { return to_array(p.theta()); })
       .def_property_readonly("radius", [](const Profile& p) { return to_array(p.radius()); })
       .def_property_readonly("lobes", &Profile::lobes)
@@ -206,6 +216,19 @@ void bind_geometry(py::module_& m) {
             return SealLine::from_meshing(male, female, MeshGeometry{male.lobes(), female.lobes(), a}, tol);
           },
           py::arg("male"), py::arg("female"), py::arg("center_distance"), py::arg("tolerance") = -1.0)
+      .def(py::pickle(
+          [](const SealLine& s) {
+            return py::make_tuple(s.male(), s.female(), s.geometry().center_distance,
+                                  to_array(s.male_angle()), to_array(s.female_angle()),
+                                  to_array(s.male_gap()), to_array(s.female_gap()));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw std::invalid_argument("SealLine: bad pickle state");
+            const auto male = t[0].cast<Profile>(), female = t[1].cast<Profile>();
+            return SealLine(male, female,
+                            MeshGeometry{male.lobes(), female.lobes(), t[2].cast<double>()},
+                            t[3].cast<Vec>(), t[4].cast<Vec>(), t[5].cast<Vec>(), t[6].cast<Vec>());
+          }))
       .def_property_readonly("male", &SealLine::male)
       .def_property_readonly("female", &SealLine::female)
       .def_property_readonly("center_distance", [](const SealLine& s) { return s.geometry().center_distance; })

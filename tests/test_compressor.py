@@ -184,3 +184,61 @@ def test_seal_angles_converge_with_resolution() -> None:
     s1, s2, s3 = seal_at(250), seal_at(1000), seal_at(4000)
     assert np.abs(s3 - s2).max() < np.abs(s2 - s1).max() + 1e-9
     assert np.abs(s3 - s2).max() < 1e-3
+
+
+def test_geometry_compressor_and_machine_pickle_to_equal_objects() -> None:
+    # Oracle: the original object -- a pickled and restored copy gives the same tables and
+    # the same results bit for bit (the engine model is rebuilt from the fields, the seal line
+    # restored with its conjugate gaps).  Before, pickle refused Profile, so Compressor and
+    # Machine could not be sent to a process pool.
+    import copy
+    import pickle
+
+    A = 0.0765
+    pair = screwdyn.rack_pair(5, 6, A, points_per_lobe=300)
+    male, seal = pair["male"], pair["seal"]
+    m2 = pickle.loads(pickle.dumps(male))
+    assert np.array_equal(m2.theta, male.theta) and np.array_equal(m2.radius, male.radius)
+    assert m2.lobes == male.lobes
+    meshed = screwdyn.SealLine.from_meshing(male, pair["female"], A)
+    for s in (seal, meshed):
+        s2 = pickle.loads(pickle.dumps(s))
+        for name in ("male_angle", "female_angle", "male_gap", "female_gap"):
+            assert np.array_equal(getattr(s2, name), getattr(s, name), equal_nan=True), name
+        assert s2.center_distance == s.center_distance
+    assert np.isfinite(meshed.male_gap).any()  # the gaps are carried, not reset to NaN
+
+    gas = screwdyn.ChamberModel(gas=screwdyn.IdealGas.air(), suction_temperature=293.15,
+                                speed=2 * np.pi * 50,
+                                clearances=screwdyn.Clearances(interlobe=30e-6, housing=30e-6,
+                                                               end_face=30e-6))
+    comp = screwdyn.Compressor(male=male, female=pair["female"], center_distance=A, length=0.12,
+                               wrap_angle=np.radians(300), volume_ratio=2.6, p_suction=100e3,
+                               p_discharge=800e3, seal=seal, chamber_model=gas)
+    for c2 in (pickle.loads(pickle.dumps(comp)), copy.deepcopy(comp)):
+        assert (c2.suction_close, c2.discharge_open) == (comp.suction_close, comp.discharge_open)
+        assert np.array_equal(c2.pressure_curve()[1], comp.pressure_curve()[1])
+        a, b = comp.compression_loads(n_angles=13), c2.compression_loads(n_angles=13)
+        assert np.array_equal(a.male, b.male) and np.array_equal(a.female, b.female)
+
+    mach = screwdyn.cases.paper1997_machine()
+    m3 = pickle.loads(pickle.dumps(mach))
+    r1 = mach.simulate(t_end=2e-4, dt=1e-6)
+    r2 = m3.simulate(t_end=2e-4, dt=1e-6)
+    assert np.array_equal(r1.male.displacement, r2.male.displacement)
+    assert np.array_equal(r1.female.displacement, r2.female.displacement)
+
+
+def test_seal_line_gaps_are_checked() -> None:
+    # Oracle: the contract of the restoring constructor (sizes and distances).
+    pair = screwdyn.rack_pair(5, 6, 0.0765, points_per_lobe=100)
+    s = pair["seal"]
+    state = s.__getstate__()
+    bad = list(state)
+    bad[5] = np.full(len(s.male_angle) - 1, np.nan)
+    with pytest.raises(ValueError, match="male_gap has"):
+        screwdyn.SealLine.__new__(screwdyn.SealLine).__setstate__(tuple(bad))
+    bad = list(state)
+    bad[6] = np.full(len(s.female_angle), -1.0)
+    with pytest.raises(ValueError, match=r"female_gap\[0\] = -1 is not a distance"):
+        screwdyn.SealLine.__new__(screwdyn.SealLine).__setstate__(tuple(bad))

@@ -49,6 +49,24 @@ SealLine::SealLine(Profile male, Profile female, MeshGeometry g, std::vector<dou
   female_gap_.assign(female_angle_.size(), std::nan(""));
 }
 
+SealLine::SealLine(Profile male, Profile female, MeshGeometry g, std::vector<double> ma,
+                   std::vector<double> fa, std::vector<double> mg, std::vector<double> fg)
+    : SealLine(std::move(male), std::move(female), g, std::move(ma), std::move(fa)) {
+  auto check_gaps = [](const char* name, const std::vector<double>& gap, std::size_t n) {
+    if (gap.size() != n)
+      throw InvalidArgument(std::string(name) + " has " + std::to_string(gap.size()) +
+                            " values for " + std::to_string(n) + " table points");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(std::isnan(gap[i]) || (gap[i] >= 0.0 && std::isfinite(gap[i]))))
+        throw InvalidArgument(std::string(name) + "[" + std::to_string(i) + "] = " +
+                              detail::fmt(gap[i]) + " is not a distance (NaN or >= 0)");
+  };
+  check_gaps("male_gap", mg, male_angle_.size());
+  check_gaps("female_gap", fg, female_angle_.size());
+  male_gap_ = std::move(mg);
+  female_gap_ = std::move(fg);
+}
+
 SealLine SealLine::from_meshing(Profile male, Profile female, MeshGeometry g, double tol) {
   check_geometry(male, female, g);
   if (tol <= 0) tol = 2e-4 * (male.max_radius() + female.max_radius()) * 0.5;

@@ -233,7 +233,9 @@ class Compressor:
     Notes
     -----
     The housing bores are the rotors' outer circles.  Instances are immutable; use
-    :meth:`replace` for variants.
+    :meth:`replace` for variants.  They pickle and copy through the constructor (the engine
+    model is rebuilt from the fields), so a Compressor or a Machine can be sent to a process
+    pool.
     """
 
     male: Profile
@@ -325,6 +327,13 @@ class Compressor:
             raise TypeError(f"Compressor needs {missing} (rad) or, instead of both port "
                             "angles, volume_ratio")
         return True
+
+    def __reduce__(self) -> tuple[Any, tuple[dict[str, Any]]]:
+        """Pickle and copy through the constructor (the engine model is rebuilt from the fields)."""
+        kw = {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.init}
+        if self.volume_ratio is not None:  # the ports were computed from it: recompute them
+            kw["suction_close"] = kw["discharge_open"] = None
+        return (_compressor_from_fields, (kw,))
 
     def replace(self, **changes: Any) -> Compressor:
         """A new Compressor with some fields changed.
@@ -525,3 +534,8 @@ class Compressor:
         ax.set_xlabel("V (cm^3)")
         ax.set_ylabel("p (kPa)")
         return ax
+
+
+def _compressor_from_fields(kw: dict[str, Any]) -> Compressor:
+    """Compressor(**kw): the constructor that Compressor.__reduce__ names."""
+    return Compressor(**kw)

@@ -22,6 +22,11 @@ class SealLine {
   // Tabulated seal angles, one per table point (NaN: never in contact).
   SealLine(Profile male, Profile female, MeshGeometry g, std::vector<double> male_angle,
            std::vector<double> female_angle);
+  // The same with the conjugate gaps of a seal line found by from_meshing (a copy restored
+  // from its parts, e.g. by pickle): sizes of the tables, each gap NaN or >= 0.
+  SealLine(Profile male, Profile female, MeshGeometry g, std::vector<double> male_angle,
+           std::vector<double> female_angle, std::vector<double> male_gap,
+           std::vector<double> female_gap);
   // From the meshing condition (the common normal through the pitch point), each candidate
   // accepted when the conjugate point lies within `tolerance` (m) of the other profile.
   static SealLine from_meshing(Profile male, Profile female, MeshGeometry g,

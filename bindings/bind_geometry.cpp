@@ -91,8 +91,8 @@ void bind_geometry(py::module_& m) {
           },
           [](const py::tuple& t) {
             if (t.size() != 3) throw std::invalid_argument("Profile: bad pickle state");
-            return Profile(as_vec(t[0].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(), "theta"),
-                           as_vec(t[1].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(), "radius"),
+            using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+            return Profile(as_vec(t[0].cast<Array>(), "theta"), as_vec(t[1].cast<Array>(), "radius"),
                            t[2].cast<int>());
           }))
       .def_property_readonly("theta", [](const Profile& p) { return to_array(p.theta()); })

@@ -99,8 +99,7 @@ SCREWDYN_KERNEL v4i first_lanes(int lanes) { return v4i{0, 1, 2, 3} < lanes; }
 // x^(1/9) in four lanes: hertz::root9's algorithm lane by lane (the same exact exponent split
 // k, r and the same floating-point operations on the mantissa, so the same bits).  The
 // exponent is split in floating point (no integer division), the 2^(r/9) factor read per
-// lane.  For the lanes root9_odd does not flag (root9_v4 sends those to
-// hertz::root9).
+// lane.  Valid for the lanes root9_odd does not flag (root9_v4 sends those to hertz::root9).
 SCREWDYN_KERNEL v4d root9_v4_normal(v4d x) {
   v4u b;
   std::memcpy(&b, &x, sizeof b);
@@ -155,7 +154,6 @@ SCREWDYN_KERNEL v4d root9_v4(v4d x) {
       if (odd[l]) out[l] = hertz::root9(x[l]);
   return out;
 }
-
 
 // eq (37): deflection of the rollers at angles (c, s) of the cage frame, ring displacement
 // (x, y) in that frame.
@@ -230,8 +228,8 @@ SCREWDYN_KERNEL void roller(const RollerData& b, double x, double y, double* loa
   }
 }
 
-// Ball geometry of a group of four balls (cage-frame angles c, s; `exist`: the lanes that are balls):
-// the axial and radial parts of the curvature-centre distance before the set's offset
+// Ball geometry of a group of four balls (cage-frame angles c, s; `exist`: the lanes that are
+// balls): the axial and radial parts of the curvature-centre distance before the set's offset
 // (eqs 26, 27) and the balls that can touch at all.
 struct BallGroup {
   v4d dz, v;

@@ -593,7 +593,8 @@ detail::DivergenceGuard::DivergenceGuard(const RotorSystem& s, const SimulationO
   for (const auto& sp : s.supports()) {
     const Bearing& b = *sp.bearing;
     // RollerBearing and BallBearing are final and keep Bearing::deflection_bound
-    const bool plain = dynamic_cast<const RollerBearing*>(&b) || dynamic_cast<const BallBearing*>(&b);
+    const bool plain =
+        dynamic_cast<const RollerBearing*>(&b) || dynamic_cast<const BallBearing*>(&b);
     supports_.push_back({sp.position, 0.5 * b.pitch_diameter(),
                          b.radial_clearance() + o.max_deflection_ratio * b.element_diameter(),
                          plain ? nullptr : &b});

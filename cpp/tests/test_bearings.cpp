@@ -251,7 +251,8 @@ TEST_CASE("four-lane kernels agree with a scalar transcription of eqs (24)-(39)"
       const Vec5 ref = scalar_loads(*b, d, cage);
       const Vec5 got = b->loads(d, cage);
       const double scale = std::max(ref.head<3>().cwiseAbs().maxCoeff(), 1e-30);
-      for (int i = 0; i < 5; ++i) CHECK(std::abs(got[i] - ref[i]) <= 1e-12 * scale * (i < 3 ? 1 : 0.05));
+      for (int i = 0; i < 5; ++i)
+        CHECK(std::abs(got[i] - ref[i]) <= 1e-12 * scale * (i < 3 ? 1.0 : 0.05));
       if (ref.head<3>().cwiseAbs().maxCoeff() > 0.0) ++loaded;
     }
   CHECK(loaded > static_cast<int>(bs.size()) * 20);  // the test is not vacuous

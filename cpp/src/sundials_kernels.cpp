@@ -61,20 +61,32 @@ void v_space(N_Vector, sunindextype* lrw, sunindextype* liw) {
 realtype* v_data(N_Vector v) { return D(v); }
 sunindextype v_length(N_Vector) { return N; }
 
+// z[i] = f(i) for all i, computed into a local array first: z may be one of f's inputs
+// (CVODE passes z == x), so without it the compiler guards the vector loop by overlap tests
+// at run time (the same arithmetic either way).
+template <class F>
+inline void assign(N_Vector z, F f) {
+  double t[N];
+  for (int i = 0; i < N; ++i) t[i] = f(i);
+  std::copy(t, t + N, D(z));
+}
+
 void v_linearsum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const double *xd = D(x), *yd = D(y);
-  double* zd = D(z);
-  for (int i = 0; i < N; ++i) zd[i] = a * xd[i] + b * yd[i];
+  assign(z, [=](int i) { return a * xd[i] + b * yd[i]; });
 }
 void v_const(realtype c, N_Vector z) { std::fill(D(z), D(z) + N, c); }
 void v_prod(N_Vector x, N_Vector y, N_Vector z) {
-  for (int i = 0; i < N; ++i) D(z)[i] = D(x)[i] * D(y)[i];
+  const double *xd = D(x), *yd = D(y);
+  assign(z, [=](int i) { return xd[i] * yd[i]; });
 }
 void v_div(N_Vector x, N_Vector y, N_Vector z) {
-  for (int i = 0; i < N; ++i) D(z)[i] = D(x)[i] / D(y)[i];
+  const double *xd = D(x), *yd = D(y);
+  assign(z, [=](int i) { return xd[i] / yd[i]; });
 }
 void v_scale(realtype c, N_Vector x, N_Vector z) {
-  for (int i = 0; i < N; ++i) D(z)[i] = c * D(x)[i];
+  const double* xd = D(x);
+  assign(z, [=](int i) { return c * xd[i]; });
 }
 void v_abs(N_Vector x, N_Vector z) {
   for (int i = 0; i < N; ++i) D(z)[i] = std::abs(D(x)[i]);
@@ -178,8 +190,8 @@ int v_scaleaddmulti(int nv, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const double* xd = D(x);
   for (int j = 0; j < nv; ++j) {
     const double* yd = D(Y[j]);
-    double* zd = D(Z[j]);
-    for (int i = 0; i < N; ++i) zd[i] = a[j] * xd[i] + yd[i];
+    const double aj = a[j];
+    assign(Z[j], [=](int i) { return aj * xd[i] + yd[i]; });
   }
   return 0;
 }

@@ -37,7 +37,7 @@ V3 double time_roller(const kernels::RollerData& kd, const std::vector<double>& 
     double fl[2], kl[3];
     const double* x = &d[15 * i + 5 * k];
     kernels::roller<false>(kd, x[0], x[1], fl, kl);
-    sink += fl[0];
+    sink += fl[0] + fl[1];  // every output (else the compiler drops the work of the others)
   }
   return sink;
 }
@@ -47,7 +47,7 @@ V3 double time_ball(const kernels::BallData& kd, const std::vector<double>& d, i
   for (long i = 0; i < n; ++i) {
     double fl[5];
     kernels::ball<false>(kd, &d[15 * i + 5 * k], fl, nullptr);
-    sink += fl[0];
+    sink += fl[0] + fl[1] + fl[2] + fl[3] + fl[4];
   }
   return sink;
 }

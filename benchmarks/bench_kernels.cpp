@@ -59,9 +59,10 @@ V3 double time_stiffness(const kernels::RollerData& kr, const kernels::BallData&
     double fl[5], kl[25] = {};
     const double* x = &d[15 * i + 5 * kroller];
     kernels::roller<true>(kr, x[0], x[1], fl, kl);
-    sink += kl[0] + kl[2];
+    sink += fl[0] + fl[1] + kl[0] + kl[1] + kl[2];
     kernels::ball<true>(kb, &d[15 * i + 5 * kball], fl, kl);
-    sink += kl[0] + kl[12];
+    for (int j = 0; j < 5; ++j) sink += fl[j];
+    for (int j = 0; j < 25; ++j) sink += kl[j];
   }
   return sink;
 }

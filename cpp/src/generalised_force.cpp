@@ -18,8 +18,8 @@ namespace {
 // (R = [[c, s], [-s, c]]); k the support's stiffness in its cage frame, symmetric, its upper
 // triangle in the row-major k[25], nonzero only in its first n rows and columns (2: roller,
 // 5: ball).  The same product as T^T (T_c^T k T_c) T by dense 5x5 matrices, from the columns
-// of M (at most four nonzeros each), so about 160 multiply-adds for a ball and 50 for a
-// roller instead of 500 (the sums in another order: round-off only).
+// of M (at most four nonzeros each): 98 multiply-adds for a ball and 40 for a roller instead
+// of 500 and 250 (the sums in another order: round-off only).
 template <int N>
 SCREWDYN_KERNEL void add_support_stiffness(Mat5& K, const double* k, double c, double sn,
                                            double z) {

@@ -595,9 +595,9 @@ detail::DivergenceGuard::DivergenceGuard(const RotorSystem& s, const SimulationO
     // RollerBearing and BallBearing are final and keep Bearing::deflection_bound
     const bool plain =
         dynamic_cast<const RollerBearing*>(&b) || dynamic_cast<const BallBearing*>(&b);
-    supports_.push_back({sp.position, 0.5 * b.pitch_diameter(),
+    supports_.push_back({sp.position,
                          b.radial_clearance() + o.max_deflection_ratio * b.element_diameter(),
-                         plain ? nullptr : &b});
+                         &b, plain});
     zmax_ = std::max(zmax_, std::abs(sp.position));
   }
 }

@@ -73,7 +73,7 @@ Vec5 generalised_force(const RotorSystem& s, Workspace& w, const Vec5& q, Mat5* 
 // same three tests (a finite state, no drift beyond max_displacement, no support whose
 // deflection bound exceeds its clearance plus max_deflection_ratio of its element diameter)
 // with upper bounds that need no square root and, for roller and ball bearings, no virtual
-// call: |a| + |b| for the Euclidean norms of Bearing::deflection_bound, a bound of every
+// call: Bearing::deflection_bound_l1 for Bearing::deflection_bound, a bound of every
 // station's drift by the largest station distance.  When it says no, the caller runs
 // check_divergence, which decides (so a run fails exactly where it failed before).
 class DivergenceGuard {
@@ -89,13 +89,10 @@ class DivergenceGuard {
       if (std::max(xy, std::abs(q[2])) * kMargin > max_displacement_) return false;
     }
     for (const Support& s : supports_) {
-      const double d0 = q[0] + s.z * q[4], d1 = q[1] - s.z * q[3];
-      if (s.bearing) {
-        if (s.bearing->deflection_bound(station(s.z, q)) > s.threshold) return false;
-      } else if ((std::abs(d0) + std::abs(d1) + std::abs(q[2]) + s.half_dm * tilt) * kMargin >
-                 s.threshold) {
+      const Vec5 d = station(s.z, q);
+      if (s.plain ? s.bearing->deflection_bound_l1(d) * kMargin > s.threshold
+                  : s.bearing->deflection_bound(d) > s.threshold)
         return false;
-      }
     }
     return true;
   }
@@ -104,8 +101,9 @@ class DivergenceGuard {
   static constexpr double kHuge = 1.7976931348623157e308;  // finite
   static constexpr double kMargin = 1.0 + 1e-12;           // covers the bounds' round-off
   struct Support {
-    double z, half_dm, threshold;
-    const Bearing* bearing;  // null: Bearing::deflection_bound itself (roller, ball)
+    double z, threshold;
+    const Bearing* bearing;
+    bool plain;  // keeps Bearing::deflection_bound (roller, ball): its l1 form, no virtual call
   };
   std::vector<Support> supports_;
   double zmax_ = 0.0, max_displacement_ = 0.0;

@@ -6,6 +6,7 @@
 // psi_j = cage_angle + 2 pi j / Z (eq 35), measured from the x axis.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,13 @@ class Bearing {
   virtual double potential_energy(const Vec5& disp, const ElementTrig& trig) const = 0;
   // A cheap upper bound of max_deflection (no loop over elements).
   virtual double deflection_bound(const Vec5& disp) const;
+  // Bearing::deflection_bound with |a| + |b| for its Euclidean norms: never below it, no
+  // square root, not virtual (the integrators' per-step divergence guard, for the bearings
+  // that keep Bearing::deflection_bound).
+  double deflection_bound_l1(const Vec5& d) const {
+    return std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) +
+           0.5 * dm_ * (std::abs(d[3]) + std::abs(d[4]));
+  }
 
   Vec5 loads(const Vec5& disp, double cage_angle) const;
   Mat5 stiffness(const Vec5& disp, double cage_angle) const;

@@ -5,7 +5,11 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import os
+import subprocess
+import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -101,3 +105,27 @@ def test_ross_rigid_modes_match_ours():
     lateral = np.sort(ours[np.abs(ours - 1716.16) > 1.0])[:4]  # drop the axial mode (z)
     assert len(nodes) == 2
     assert_allclose(theirs, lateral, rtol=1e-4)
+
+
+
+@pytest.mark.skipif(not HAS_ROSS, reason="ROSS (ross-rotordynamics) is an optional extra")
+def test_import_ross_keeps_the_console_clean(tmp_path):
+    # Oracle: the console output of fresh interpreters (subprocesses, so that ROSS is not yet
+    # imported; they share nothing with the capture but the import itself).  A plain
+    # `import ross` shows what the installed ccp/CoolProp print (the REFPROP probe, on file
+    # descriptor 1, which Python's own redirection cannot catch); screwdyn's import_ross
+    # must print none of it, and print() after it must still reach the console.
+    env = {**os.environ, "PYTHONPATH": str(Path(sd.__file__).resolve().parent.parent)}
+
+    def console(code: str) -> str:
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           cwd=tmp_path, timeout=300, env=env)
+        assert r.returncode == 0, r.stderr
+        return r.stdout + r.stderr
+
+    ours = console("from screwdyn.model import ross as R; R.import_ross(); print('after')")
+    assert "REFPROP" not in ours
+    assert ours.strip() == "after"
+    plain = console("import warnings; warnings.simplefilter('ignore'); import ross")
+    if "REFPROP" not in plain:
+        pytest.skip("this ccp/CoolProp prints nothing on import: nothing was kept out")

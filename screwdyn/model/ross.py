@@ -14,9 +14,14 @@ silently lost.  docs/life.md ("ROSS") lists the choices.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import math
+import os
+import sys
+import tempfile
 import warnings
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -160,15 +165,63 @@ def linearised_bearings(system: Any, load: Any, t: float = 0.0) -> list[BearingL
     return out
 
 
-def import_ross() -> Any:
-    """``import ross`` (the optional extra), with a clear error when it is missing."""
+@contextlib.contextmanager
+def _stdout_fd_captured() -> Iterator[list[str]]:
+    """Send what C libraries print on file descriptor 1 to a list instead of the terminal.
+
+    ROSS imports ``ccp``, whose import makes CoolProp probe for NIST REFPROP (which screwdyn
+    never uses) and print a page ending in "ERROR: Could not load REFPROP" from C++; Python's
+    ``sys.stdout`` redirection cannot catch that.  The captured text is handed back (the list
+    holds one string once the block ends) so that an import that fails can show it.
+    """
+    out: list[str] = []
+    sys.stdout.flush()
     try:
-        with warnings.catch_warnings():
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # no real descriptor: nothing to capture
+        yield out
+        return
+    try:
+        fflush: Any = ctypes.CDLL(None).fflush  # the C library of this process
+    except (OSError, AttributeError, TypeError):  # (no such library, e.g. on Windows)
+        fflush = None
+    saved = os.dup(fd)
+    try:
+        with tempfile.TemporaryFile(mode="w+b") as tmp:
+            os.dup2(tmp.fileno(), fd)
+            try:
+                yield out
+            finally:
+                if fflush is not None:
+                    fflush(None)  # C stdio buffers into the file, not later to the terminal
+                sys.stdout.flush()
+                os.dup2(saved, fd)
+                tmp.seek(0)
+                out.append(tmp.read().decode(errors="replace"))
+    finally:
+        os.close(saved)
+
+
+def import_ross() -> Any:
+    """``import ross`` (the optional extra), with a clear error when it is missing.
+
+    The import's console noise from third-party libraries (a REFPROP probe of CoolProp, via
+    ``ccp``; screwdyn does not use REFPROP) and their warnings are suppressed.
+    """
+    if "ross" in sys.modules:
+        return sys.modules["ross"]
+    printed: list[str] = []
+    try:
+        with warnings.catch_warnings(), _stdout_fd_captured() as printed:
             warnings.simplefilter("ignore")
             import ross
     except ImportError as exc:  # pragma: no cover - depends on the installation
         raise ImportError("ROSS is not installed: pip install screwdyn[ross] "
                           "(package ross-rotordynamics)") from exc
+    except Exception as exc:  # pragma: no cover - depends on the installation
+        said = "".join(printed).strip()
+        raise RuntimeError("importing ROSS failed: " + str(exc)
+                           + (f"\nit printed:\n{said}" if said else "")) from exc
     return ross
 
 

@@ -479,7 +479,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"screwdyn: error: {one_line(exc)}", file=sys.stderr)
             return EXIT_USAGE
         except SolverError as exc:
-            print(f"screwdyn: solver failed: {one_line(exc)}", file=sys.stderr)
+            print(f"screwdyn: {one_line(exc)}", file=sys.stderr)  # "solver failed [at t]: .."
             return EXIT_FAILED
         except NotImplementedError as exc:  # an engine piece this build does not have yet
             print(f"screwdyn: not available: {one_line(exc)}", file=sys.stderr)

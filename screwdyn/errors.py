@@ -15,7 +15,8 @@ class SolverError(RuntimeError):
     Attributes
     ----------
     time : float
-        Simulated time (s) at which the solver gave up.
+        Simulated time (s) at which the solver gave up; NaN for a solve that is not a run in
+        time (the chamber model's cyclic steady state).
     state : numpy.ndarray
         The state at that time: ``[x, y, z, theta, phi, vx, vy, vz, vtheta, vphi]`` (SI).
     reason : str
@@ -30,7 +31,8 @@ class SolverError(RuntimeError):
         self.time = float(time)
         self.state = np.asarray(state if state is not None else [], dtype=float)
         self.partial = partial
-        super().__init__(f"solver failed at t = {self.time:.9g} s: {reason}")
+        at = "" if np.isnan(self.time) else f" at t = {self.time:.9g} s"  # (none: not a run)
+        super().__init__(f"solver failed{at}: {reason}")
 
 
 class ScrewdynWarning(UserWarning):

@@ -353,8 +353,12 @@ def test_bad_gas_and_model() -> None:
 def test_non_converging_and_overleaking_cycles_raise(paper: sd.Compressor) -> None:
     with pytest.raises(sd.SolverError, match="max_cycles"):
         paper.replace(chamber_model=_leaky(10e-6, max_cycles=1)).cycle()
-    with pytest.raises(sd.SolverError, match="leakage exceeds"):
+    with pytest.raises(sd.SolverError, match="leakage exceeds") as info:
         paper.replace(chamber_model=_leaky(100e-6)).cycle()
+    # a cycle is not a run in time: the message and the error carry no time (an earlier
+    # message read "solver failed at t = nan s: solver failed at t = 0 s: chamber model: ...")
+    assert str(info.value).startswith("solver failed: chamber model: no gas delivered")
+    assert np.isnan(info.value.time) and info.value.reason.startswith("chamber model:")
 
 
 def test_readme_regression_values(paper: sd.Compressor) -> None:

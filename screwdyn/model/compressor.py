@@ -22,6 +22,7 @@ import numpy as np
 from .. import _checks, _core
 from .._checks import readonly as _ro
 from ..config.presets import PAPER1997
+from ..errors import SolverError
 from . import thermo
 from .geometry import Profile, SealLine
 
@@ -480,10 +481,8 @@ class Compressor:
             leak = self._chamber_leakage(self.chamber_model.steps_per_pitch)
             try:
                 c["cycle"] = thermo.solve(self, self.chamber_model, leak)
-            except RuntimeError as exc:
-                from ..errors import SolverError
-
-                raise SolverError(str(exc)) from exc
+            except SolverError as exc:  # the engine's, with its reason: a cycle has no time
+                raise SolverError(exc.reason) from None
         return c["cycle"]  # type: ignore[no-any-return]
 
     def volume_at(self, psi: float) -> float:

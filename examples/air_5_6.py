@@ -1,6 +1,7 @@
 """A new 5/6 air compressor on rack-generated sealing rotors, ports from a volume ratio.
 
-Run: ``python3 examples/air_5_6.py``.  Prints the rack, the port angles chosen from the
+Run: ``python3 examples/air_5_6.py`` (``--plot``: also the rotor pair with its housing and
+contact path, ``air_5_6_rotors.png``).  Prints the rack, the port angles chosen from the
 built-in volume ratio, the compression loads on both rotors and the energy balance; then the
 same compressor with the chamber model (leakage, ideal-gas air) and its male rotor on damped
 supports under gravity, compression loads and unbalance: damped modes, peak bearing loads and
@@ -8,6 +9,8 @@ bearing lives.  The case file ``examples/air_5_6.toml`` describes the same machi
 """
 
 from __future__ import annotations
+
+import sys
 
 import numpy as np
 
@@ -31,6 +34,8 @@ print(f"suction closes at {np.degrees(comp.suction_close):.1f} deg, discharge op
       f"{np.degrees(comp.discharge_open):.1f} deg (built-in vi {comp.builtin_volume_ratio:.3f})")
 print(f"displacement {comp.displacement * 1e6:.0f} cm^3/rev, indicated work "
       f"{comp.indicated_work:.1f} J/rev")
+if "--plot" in sys.argv:  # both rotors, the housing cusps and where the rotors touch
+    comp.plot_section(0.0, path="air_5_6_rotors.png")
 
 ld = comp.compression_loads(n_angles=181)
 for name, tab in (("male", ld.male), ("female", ld.female)):

@@ -265,8 +265,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         plots = {"response": lambda p: plotting.plot_response(run, path=p),
                  "orbit": lambda p: plotting.plot_orbit(run, cfg.outputs.orbit_station, path=p),
                  "spectrum": lambda p: plotting.plot_spectrum(run, fmax=20000.0, path=p),
-                 "bearing_loads": lambda p: plotting.plot_bearing_loads(run, 0, path=p)}
+                 "bearing_loads": lambda p: plotting.plot_bearing_loads(run, 0, path=p),
+                 "rotors": lambda p: plotting.plot_rotor_section(built.compressor, path=p)}
         for name in cfg.outputs.plots:
+            if name == "rotors" and built.compressor is None:  # no geometry in this case
+                continue
             interrupts.check()
             plots[name](folder.stage(f"{name}.png"))
         metrics = default_metrics(run)

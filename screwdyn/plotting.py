@@ -24,6 +24,7 @@ __all__ = [
     "plot_parameter_study",
     "plot_pv",
     "plot_response",
+    "plot_rotor_section",
     "plot_spectrum",
     "plot_sweep_map",
     "spectrum",
@@ -198,6 +199,76 @@ def plot_pv(volume: Any, pressure: Any, *, path: str | os.PathLike[str] | None =
     ax.set_ylabel("pressure (kPa)")
     ax.grid(alpha=0.3)
     ax.set_title(title or "p-V diagram")
+    return _finish(fig, path)
+
+
+def plot_rotor_section(compressor: Any, male_angle: float = 0.0, *,
+                       path: str | os.PathLike[str] | None = None,
+                       title: str | None = None) -> Any:
+    """The rotor pair in the transverse plane at a male rotation (rad).
+
+    Both rotors (the male turned by ``male_angle`` about +z, the female by
+    ``-male_angle * N_m / N_f``), their pitch circles, the housing bores with the two cusps
+    (high-pressure cusp at y < 0), the interlobe contact path (:func:`screwdyn.contact_path`
+    of both tables: where the rotors touch over the meshing cycle) and the pitch point.  The
+    legend gives each cusp's distance to the nearest contact point: how far the seal line stops
+    short of the cusp (``Compressor.cusp_contact_distance``).  Drawn in mm.
+    """
+    from .model.geometry import contact_path
+
+    a = float(male_angle)
+    if not np.isfinite(a):
+        raise ValueError(f"male_angle must be finite, got {male_angle!r}")
+    male, female = compressor.male, compressor.female
+    big_a = float(compressor.center_distance)
+    nm, nf = int(male.lobes), int(female.lobes)
+    summary = compressor._leakage_summary()
+    xc, yc = float(summary["cusp_x"]), float(summary["cusp_y"])
+    fig, axes = _figure(1, height=6.5, width=7.0)
+    ax = axes[0, 0]
+    mm = 1e3
+
+    def rotor(p: Any, lobes: int, turn: float, x0: float) -> tuple[np.ndarray, np.ndarray]:
+        th = np.concatenate([np.asarray(p.theta) + 2 * np.pi * k / lobes
+                             for k in range(lobes)]) + turn
+        r = np.tile(np.asarray(p.radius), lobes)
+        return np.append(x0 + r * np.cos(th), x0 + r[0] * np.cos(th[0])), \
+            np.append(r * np.sin(th), r[0] * np.sin(th[0]))
+
+    for p, lobes, turn, x0, name, colour in (
+            (male, nm, a, 0.0, "male", "tab:blue"),
+            (female, nf, -a * nm / nf, big_a, "female", "tab:orange")):
+        x, y = rotor(p, lobes, turn, x0)
+        ax.fill(x * mm, y * mm, color=colour, alpha=0.25, lw=0)
+        ax.plot(x * mm, y * mm, color=colour, lw=0.8, label=f"{name} ({lobes} lobes)")
+    # pitch circles r_m = A N_m / (N_m + N_f), r_f = A - r_m (they roll at the pitch point)
+    r_m = big_a * nm / (nm + nf)
+    t = np.linspace(0.0, 2 * np.pi, 721)
+    for x0, r in ((0.0, r_m), (big_a, big_a - r_m)):
+        ax.plot((x0 + r * np.cos(t)) * mm, r * np.sin(t) * mm, ":", color="0.5", lw=0.6)
+    # housing: each bore outside the other one, meeting at the cusps
+    r1 = float(np.hypot(xc, yc))
+    r2 = float(np.hypot(xc - big_a, yc))
+    am = np.linspace(np.arctan2(yc, xc), 2 * np.pi - np.arctan2(yc, xc), 721)
+    bf = np.arctan2(yc, xc - big_a)
+    af = np.linspace(-bf, bf, 721)
+    ax.plot(r1 * np.cos(am) * mm, r1 * np.sin(am) * mm, "k-", lw=1.0, label="housing")
+    ax.plot((big_a + r2 * np.cos(af)) * mm, r2 * np.sin(af) * mm, "k-", lw=1.0)
+    path_pts = np.vstack([contact_path(compressor.seal_line, "male"),
+                          contact_path(compressor.seal_line, "female")])
+    ax.plot(path_pts[:, 0] * mm, path_pts[:, 1] * mm, ".", color="tab:red", ms=1.5,
+            label="contact path")
+    ax.plot([r_m * mm], [0.0], "k+", ms=8, label="pitch point")
+    for sign, side, gap in zip((-1.0, 1.0), ("high-pressure", "low-pressure"),
+                               compressor.cusp_contact_distance):
+        ax.plot([xc * mm], [sign * yc * mm], "kx", ms=7,
+                label=f"{side} cusp: contact path {gap * mm:.3g} mm away")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm), male axis to female axis")
+    ax.set_ylabel("y (mm)")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    ax.set_title(title or f"{nm}/{nf} rotors, A = {big_a * mm:.4g} mm, male angle "
+                          f"{np.degrees(a):.4g} deg")
     return _finish(fig, path)
 
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from test_results import fake_run
 
+import screwdyn as sd
 from screwdyn import plotting
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -98,3 +99,67 @@ def test_bad_arguments() -> None:
         plotting.plot_sweep_map([1, 2], [], {"f_x": np.zeros((2, 0))}, xlabel="a", ylabel="b")
     with pytest.raises(ValueError, match="maps"):
         plotting.plot_sweep_map([1, 2], [1], {}, xlabel="a", ylabel="b")
+
+
+def _rack_compressor() -> tuple[sd.Compressor, dict]:
+    a = 0.0765
+    rp = sd.rack_pair(5, 6, a, points_per_lobe=1000)
+    comp = sd.Compressor(male=rp["male"], female=rp["female"], center_distance=a, length=0.12,
+                         wrap_angle=np.radians(300), volume_ratio=2.6, p_suction=1e5,
+                         p_discharge=8e5, seal=rp["seal"])
+    return comp, rp
+
+
+def test_rotor_section_draws_housing_cusps_and_contact_path(tmp_path: Path) -> None:
+    # Oracles: the cusps at the closed-form intersection of the two outer circles (numpy, from
+    # the tables' largest radii; shares the tables only); the housing arcs end there; the
+    # contact path drawn is screwdyn.contact_path of both tables (wiring); the legend's
+    # cusp-to-path distance against the path of the rack construction (docs/geometry.md:
+    # rack point (x, y) with tangent (t_x, t_y) touches at (r_m + y, y t_y / t_x); shares the
+    # rack, not the seal angles' placement), to the 3 digits printed.
+    comp, rp = _rack_compressor()
+    fig = comp.plot_section(0.2, path=tmp_path / "rotors.png")
+    assert (tmp_path / "rotors.png").read_bytes().startswith(PNG)
+    a = comp.center_distance
+    r1, r2 = float(np.max(comp.male.radius)), float(np.max(comp.female.radius))
+    xc = (a ** 2 + r1 ** 2 - r2 ** 2) / (2 * a)
+    yc = np.sqrt(r1 ** 2 - xc ** 2)
+    lines = fig.axes[0].get_lines()
+    by_label = {ln.get_label(): ln for ln in lines}
+    hp = [ln for lbl, ln in by_label.items() if lbl.startswith("high-pressure cusp")][0]
+    lp = [ln for lbl, ln in by_label.items() if lbl.startswith("low-pressure cusp")][0]
+    np.testing.assert_allclose([hp.get_xdata()[0], hp.get_ydata()[0]], [xc * 1e3, -yc * 1e3],
+                               rtol=1e-9)
+    np.testing.assert_allclose([lp.get_xdata()[0], lp.get_ydata()[0]], [xc * 1e3, yc * 1e3],
+                               rtol=1e-9)
+    hx, hy = np.asarray(by_label["housing"].get_xdata()), np.asarray(
+        by_label["housing"].get_ydata())
+    np.testing.assert_allclose([hx[0], hy[0], hx[-1], hy[-1]],
+                               [xc * 1e3, yc * 1e3, xc * 1e3, -yc * 1e3], rtol=1e-9)
+    path = by_label["contact path"]
+    both = np.vstack([sd.contact_path(comp.seal_line), sd.contact_path(comp.seal_line, "female")])
+    np.testing.assert_array_equal(path.get_xdata(), both[:, 0] * 1e3)
+    x, y = np.asarray(rp["rack_x"]), np.asarray(rp["rack_y"])
+    tx, ty = np.gradient(x), np.gradient(y)
+    rack_path = np.c_[a * 5 / 11 + y, y * ty / tx]
+    for line, sign in ((hp, -1.0), (lp, 1.0)):
+        d = np.min(np.hypot(rack_path[:, 0] - xc, rack_path[:, 1] - sign * yc)) * 1e3
+        shown = float(line.get_label().split("contact path ")[1].split(" mm")[0])
+        assert shown == pytest.approx(d, rel=5e-3)
+    # this rack's seal line stops well short of its cusps, 24.5 mm off the line of centres
+    # (docs/geometry.md); regression values
+    assert shown == pytest.approx(16.2, abs=0.05)
+    assert yc * 1e3 == pytest.approx(24.5, abs=0.05)
+
+
+def test_rotor_section_of_the_circular_family() -> None:
+    # Oracle: definition -- the circular family (seal line from the meshing condition) draws
+    # the same elements; its pitch point lies on its contact path (Camus) within the table
+    # spacing.
+    comp = sd.cases.paper1997_compressor()
+    fig = plotting.plot_rotor_section(comp)
+    labels = [ln.get_label() for ln in fig.axes[0].get_lines()]
+    assert "contact path" in labels and "pitch point" in labels
+    pts = sd.contact_path(comp.seal_line)
+    rm = comp.center_distance * 6 / 13
+    assert np.min(np.hypot(pts[:, 0] - rm, pts[:, 1])) < 1e-3 * comp.center_distance

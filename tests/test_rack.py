@@ -605,3 +605,91 @@ def test_polygon_rule_leaves_the_circular_female_drift() -> None:
         (m1, f1), (m2, f2) = fz
         assert abs(f2 - f1) > 0.05 * abs(f2), (rule, fz)
         assert abs(m2 - m1) < 5e-3 * abs(m2), (rule, fz)
+
+
+@pytest.mark.parametrize("lobes", [(3, 4), (5, 6), (6, 8)])
+def test_contact_path_is_the_rack_construction(lobes: tuple[int, int]) -> None:
+    # Oracle: the rack's own contact construction (docs/geometry.md, "Meshing condition"):
+    # rack point (x, y) with unit tangent (t_x, t_y) touches at (x - s, y) about the pitch
+    # point, s = x + y t_y / t_x, i.e. at (r_m + y, y t_y / t_x) in the project's axes.
+    # Shares the rack points (the tables are exact envelope points of them) and their seal
+    # angles, not SealLine.curve's placement of a table point at its seal angle.  The
+    # tangents here are numpy central differences, exact on the straight flank and at the
+    # arcs' interior to round-off; at the few points next to an arc/flank junction or a pitch
+    # end they mix two segments (hence the 1e-3 A bound of the largest distance).
+    nm, nf = lobes
+    a = 0.0765
+    rp = screwdyn.rack_pair(nm, nf, a, points_per_lobe=2000)
+    x, y = np.asarray(rp["rack_x"]), np.asarray(rp["rack_y"])
+    tx, ty = np.gradient(x), np.gradient(y)
+    ref = np.c_[a * nm / (nm + nf) + y, y * ty / tx]
+    for rotor in ("male", "female"):
+        pts = screwdyn.contact_path(rp["seal"], rotor)
+        d = np.min(np.hypot(pts[:, None, 0] - ref[None, :, 0], pts[:, None, 1] - ref[None, :, 1]),
+                   axis=1)
+        assert np.quantile(d, 0.99) < 1e-12 * a, rotor
+        assert d.max() < 1e-3 * a, rotor
+
+
+@pytest.mark.parametrize("family", ["rack", "symmetric-circular"])
+def test_contact_path_passes_the_pitch_point_inside_the_housing(family: str) -> None:
+    # Oracle: Camus' theorem (every contact point's common normal passes the pitch point, so
+    # the path of a conjugate pair passes it: within the table spacing), and the contact
+    # points lie inside both bores (the outer circles, from the tables' largest radii).
+    a = 0.0765
+    for nm, nf in ((3, 4), (4, 6), (5, 6), (6, 7)):
+        male, female = screwdyn.generate_rotors(nm, nf, a, family=family, points_per_lobe=800)
+        seal = screwdyn.seal_line(male, female, a)
+        r1, r2 = float(np.max(male.radius)), float(np.max(female.radius))
+        for rotor in ("male", "female"):
+            pts = screwdyn.contact_path(seal, rotor)
+            assert pts.shape[1] == 2 and pts.shape[0] > 100
+            rm = a * nm / (nm + nf)
+            assert np.min(np.hypot(pts[:, 0] - rm, pts[:, 1])) < 5e-3 * a
+            assert np.all(np.hypot(pts[:, 0], pts[:, 1]) <= r1 * (1 + 1e-12))
+            assert np.all(np.hypot(pts[:, 0] - a, pts[:, 1]) <= r2 * (1 + 1e-12))
+
+
+@pytest.mark.parametrize("lobes", [(3, 4), (5, 6), (6, 8)])
+def test_cusp_contact_distance_against_the_rack_construction(lobes: tuple[int, int]) -> None:
+    # Oracle: the cusps as the closed-form intersection of the outer circles (numpy) and the
+    # contact path of the rack construction (r_m + y, y t_y / t_x) of
+    # test_contact_path_is_the_rack_construction; shares the rack and the tables.  Tolerance
+    # 3e-4 A (measured 0.9-1.4e-4 A): that oracle's tangent estimate next to the tip-arc/flank
+    # junction, which is the path's point nearest the cusp.  Both cusps alike (a symmetric
+    # rack).
+    nm, nf = lobes
+    a = 0.0765
+    rp = screwdyn.rack_pair(nm, nf, a, points_per_lobe=2000)
+    comp = screwdyn.Compressor(male=rp["male"], female=rp["female"], center_distance=a,
+                               length=0.12, wrap_angle=np.radians(300), volume_ratio=2.6,
+                               p_suction=1e5, p_discharge=8e5, seal=rp["seal"])
+    r1, r2 = float(np.max(comp.male.radius)), float(np.max(comp.female.radius))
+    xc = (a ** 2 + r1 ** 2 - r2 ** 2) / (2 * a)
+    yc = np.sqrt(r1 ** 2 - xc ** 2)
+    x, y = np.asarray(rp["rack_x"]), np.asarray(rp["rack_y"])
+    tx, ty = np.gradient(x), np.gradient(y)
+    px, py = a * nm / (nm + nf) + y, y * ty / tx
+    ref = (np.min(np.hypot(px - xc, py + yc)), np.min(np.hypot(px - xc, py - yc)))
+    got = comp.cusp_contact_distance
+    assert_allclose(got, ref, rtol=0, atol=3e-4 * a)
+    assert got[0] == pytest.approx(got[1], rel=1e-9)
+    assert 0.1 * yc < got[0] < yc  # short of the cusp, but on its side of the pitch point
+
+
+def test_cusp_contact_distance_regression_values() -> None:
+    # Regression values (the program's own output; the table of docs/geometry.md, "Contact
+    # path and the section plot"): how far each family's contact path stops short of the
+    # housing cusps, A = 76.5 mm, 1000 points/lobe, to 0.01 mm.
+    table = {(3, 4): (18.51, 11.55), (4, 6): (16.97, 11.16), (5, 6): (16.17, 11.20),
+             (6, 7): (15.31, 11.02)}
+    a = 0.0765
+    for (nm, nf), expected in table.items():
+        for family, want in zip(("rack", "symmetric-circular"), expected):
+            m, f = screwdyn.generate_rotors(nm, nf, a, family=family, points_per_lobe=1000)
+            comp = screwdyn.Compressor(male=m, female=f, center_distance=a, length=0.12,
+                                       wrap_angle=np.radians(300), volume_ratio=2.6,
+                                       p_suction=1e5, p_discharge=8e5)
+            hp, lp = comp.cusp_contact_distance
+            assert hp * 1e3 == pytest.approx(want, abs=0.005), (nm, nf, family)
+            assert lp * 1e3 == pytest.approx(want, abs=0.005), (nm, nf, family)

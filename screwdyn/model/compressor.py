@@ -14,6 +14,7 @@ Conventions (docs/geometry.md, docs/loads.md):
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -447,6 +448,25 @@ class Compressor:
         return float(s["blow_hole_hp"] + s["blow_hole_lp"])
 
     @property
+    def cusp_contact_distance(self) -> tuple[float, float]:
+        """(high-pressure, low-pressure) distance from each housing cusp to the nearest point
+        of the interlobe contact path (:func:`screwdyn.contact_path` of both tables), m.
+
+        How far the seal line stops short of the cusp in the transverse plane: zero for a
+        path that reaches it; the blow-hole there grows with it (docs/geometry.md).
+        """
+        from .geometry import contact_path
+
+        s = self._leakage_summary()
+        xc, yc = float(s["cusp_x"]), float(s["cusp_y"])
+        pts = np.vstack([contact_path(self.seal_line, "male"),
+                         contact_path(self.seal_line, "female")])
+        if pts.size == 0:
+            return float("inf"), float("inf")
+        return (float(np.min(np.hypot(pts[:, 0] - xc, pts[:, 1] + yc))),
+                float(np.min(np.hypot(pts[:, 0] - xc, pts[:, 1] - yc))))
+
+    @property
     def sealing_line_length(self) -> float:
         """Interlobe sealing-line length between the end planes, mean over a lobe period, m."""
         return float(self._leakage_summary()["sealing_line_male"])
@@ -539,6 +559,15 @@ class Compressor:
         return CompressionLoads(angle=_ro(angle), male=_ro(male), female=_ro(female),
                                 derivative=str(derivative), z_intervals=int(z_intervals),
                                 section_rule=self.section_rule)
+
+    def plot_section(self, male_angle: float = 0.0, *,
+                     path: str | os.PathLike[str] | None = None) -> Any:
+        """The rotors in the transverse plane with the housing, its cusps and the contact path
+        (:func:`screwdyn.plotting.plot_rotor_section`); a matplotlib Figure, saved to ``path``
+        when given."""
+        from .. import plotting
+
+        return plotting.plot_rotor_section(self, male_angle, path=path)
 
     def plot_cycle(self, ax: Any = None) -> Any:
         """Plot the p-V diagram (matplotlib imported lazily)."""

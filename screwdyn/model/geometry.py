@@ -20,6 +20,7 @@ __all__ = [
     "Profile",
     "SealLine",
     "conjugacy_check",
+    "contact_path",
     "generate_rotors",
     "load_profile",
     "load_seal_angles",
@@ -195,6 +196,28 @@ def seal_line(
     """
     tol = -1.0 if tolerance is None else float(tolerance)
     return SealLine.from_meshing(male, female, float(center_distance), tol)
+
+
+def contact_path(seal: SealLine, rotor: str = "male") -> np.ndarray:
+    """The interlobe contact path in the transverse plane, (n, 2) points [x, y] in m.
+
+    Each table point of ``rotor`` ("male" or "female") that touches the other rotor, placed
+    where it touches: at its seal angle, in the fixed frame of docs/geometry.md (male centre
+    at the origin, female centre at (A, 0), x from the male towards the female).  It is the
+    transverse trace of the 3-D seal line (:meth:`SealLine.curve`, which places the points):
+    its distinct positions in table order (points that never touch left out; a stretch of
+    the table on a circle about its own centre touches at one position only).  For a
+    conjugate pair it passes through the pitch point; how close it comes to the housing cusps
+    sets the blow-holes.
+    """
+    if rotor not in ("male", "female"):
+        raise ValueError(f"rotor must be 'male' or 'female', got {rotor!r}")
+    pitch = 2.0 * np.pi / seal.male.lobes
+    # one male pitch of wrap on a rotor of unit length holds every touching point (one whose
+    # seal angle falls on both ends twice); positions that repeat are kept once
+    pts = np.asarray(seal.curve(0.0, 1.0, pitch, 0 if rotor == "male" else 1))[:, :2]
+    _, first = np.unique(pts, axis=0, return_index=True)
+    return np.ascontiguousarray(pts[np.sort(first)])
 
 
 def conjugacy_check(

@@ -391,12 +391,19 @@ def test_python_dash_m_screwdyn_is_the_command_line() -> None:
 def test_solver_failure_exits_1_with_one_message(tmp_path, capsys):
     # Oracle: the case's own step budget (integrator.max_steps = 10 at dt = 5 us) must stop
     # the run at t = 10 dt = 5e-5 s; the message says so once (an earlier CLI printed
-    # "solver failed: solver failed at t = ...").  No result file is written.
+    # "solver failed: solver failed at t = ...").  Nothing is written, and no empty folder
+    # is left behind.
     case = tmp_path / "budget.toml"
     case.write_text(QUICK.read_text().replace("dt = 5e-6", "dt = 5e-6\nmax_steps = 10"))
     assert main(["run", str(case), "--out", str(tmp_path / "out")]) == 1
     err = capsys.readouterr().err
     assert "screwdyn: solver failed at t = 5e-05 s: step budget of 10 steps exhausted" in err
     assert err.count("solver failed") == 1
-    out = tmp_path / "out"
-    assert not out.exists() or not any(out.iterdir())
+    assert not (tmp_path / "out").exists()  # the folder the run made is removed again
+    # into a folder that exists, the folder stays (empty)
+    (tmp_path / "mine").mkdir()
+    assert main(["run", str(case), "--out", str(tmp_path / "mine")]) == 1
+    assert list((tmp_path / "mine").iterdir()) == []
+    # nested new folders go too, up to the first that existed
+    assert main(["run", str(case), "--out", str(tmp_path / "a" / "b")]) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["budget.toml", "mine"]

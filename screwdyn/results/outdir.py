@@ -123,6 +123,8 @@ class OutputFolder:
         self.removed: list[Path] = []
         self._fd: int | None = None
         self._staged: list[tuple[Path, Path]] = []
+        self._created: list[Path] = []  # folders this command made, deepest first
+        self._committed = False
 
     def __enter__(self) -> OutputFolder:
         import fcntl
@@ -130,6 +132,10 @@ class OutputFolder:
         if self.path.exists() and not self.path.is_dir():
             raise NotADirectoryError(errno.ENOTDIR, "the output folder is not a directory",
                                      str(self.path))
+        missing = self.path.absolute()
+        while not missing.exists() and missing != missing.parent:  # the folders made here
+            self._created.append(missing)
+            missing = missing.parent
         self.path.mkdir(parents=True, exist_ok=True)
         lock = self.path / LOCK_NAME
         while True:
@@ -168,6 +174,13 @@ class OutputFolder:
                 os.unlink(self.path / LOCK_NAME)
             os.close(self._fd)
             self._fd = None
+        if not self._committed:  # nothing written: leave no empty folder this command made
+            for folder in self._created:
+                try:
+                    folder.rmdir()
+                except OSError:  # not empty (or gone): keep it and those above it
+                    break
+        self._created = []
 
     def stage(self, name: str) -> Path:
         """A temporary path for output ``name`` (renamed into place by :meth:`commit`)."""
@@ -193,6 +206,7 @@ class OutputFolder:
             finally:
                 os.close(fd)
         interrupts.committed()
+        self._committed = True
         done = []
         for tmp, target in self._staged:
             os.replace(tmp, target)

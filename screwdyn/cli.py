@@ -266,9 +266,10 @@ def cmd_run(args: argparse.Namespace) -> int:
                  "orbit": lambda p: plotting.plot_orbit(run, cfg.outputs.orbit_station, path=p),
                  "spectrum": lambda p: plotting.plot_spectrum(run, fmax=20000.0, path=p),
                  "bearing_loads": lambda p: plotting.plot_bearing_loads(run, 0, path=p),
-                 "rotors": lambda p: plotting.plot_rotor_section(built.compressor, path=p)}
+                 "rotors": lambda p: plotting.plot_rotor_section(built.compressor, path=p),
+                 "pv": lambda p: plotting.plot_pv(*built.compressor.pv_diagram(), path=p)}
         for name in cfg.outputs.plots:
-            if name == "rotors" and built.compressor is None:  # no geometry in this case
+            if name in ("rotors", "pv") and built.compressor is None:  # no geometry here
                 continue
             interrupts.check()
             plots[name](folder.stage(f"{name}.png"))

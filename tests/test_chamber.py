@@ -6,6 +6,7 @@ Every test names its oracle and what the oracle shares with the code under test.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -389,3 +390,31 @@ def test_case_file_thermodynamics_section() -> None:
     assert wider.cycle().volumetric_efficiency < comp.cycle().volumetric_efficiency
     with pytest.raises(casefile.CaseError, match="thermodynamics.housing_clearance"):
         cfg.with_value("thermodynamics.housing_clearance", -1.0)
+
+
+def test_discharge_pressure_ringing_converges_away() -> None:
+    # Oracle: convergence in the angle step.  The air 5/6 example (examples/air_5_6.toml, rack
+    # pair, 30 um, 3000 rpm) rings near the end of its discharge at coarse steps, where one
+    # step spans many time constants of the open port (docs/thermodynamics.md, "Stepping";
+    # probably the linearly implicit step overshooting on the nozzle law's square-root
+    # branch).  The swing of
+    # the discharge-phase pressure about p_d must shrink with the step and be below 2 % of p_d
+    # at 240 steps per pitch; the values are regression values (docs).
+    import dataclasses
+
+    from screwdyn.config.casefile import build_compressor, load_case
+
+    comp = build_compressor(load_case(Path(__file__).resolve().parents[1] / "examples"
+                                      / "air_5_6.toml"))
+    pd = comp.p_discharge
+    swing, ve = [], []
+    for spp in (60, 120, 240):
+        cyc = comp.replace(chamber_model=dataclasses.replace(comp.chamber_model,
+                                                             steps_per_pitch=spp)).cycle()
+        p = cyc.pressure[cyc.angle > comp.discharge_open + np.radians(5)]
+        swing.append(float(p.max() - p.min()) / pd)
+        ve.append(cyc.volumetric_efficiency)
+    assert swing[0] > swing[1] > swing[2]
+    assert swing[2] < 0.02
+    assert swing == pytest.approx([0.2493, 0.1097, 0.0114], abs=5e-4)
+    assert ve == pytest.approx([0.8973, 0.8979, 0.8981], abs=5e-5)  # the integrals move less

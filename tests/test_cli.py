@@ -407,3 +407,15 @@ def test_solver_failure_exits_1_with_one_message(tmp_path, capsys):
     # nested new folders go too, up to the first that existed
     assert main(["run", str(case), "--out", str(tmp_path / "a" / "b")]) == 1
     assert sorted(p.name for p in tmp_path.iterdir()) == ["budget.toml", "mine"]
+
+
+def test_compressor_case_draws_the_rotors_and_the_pv_diagram(tmp_path: Path) -> None:
+    # Oracle: definition (docs/cli.md) -- a case that builds a compressor also writes
+    # rotors.png and pv.png (PNG files); one without (quick.toml) writes neither.
+    case = ROOT / "examples" / "compression.toml"
+    assert main(["run", str(case), "--out", str(tmp_path / "c"), "-q", *SHORT]) == 0
+    for name in ("rotors.png", "pv.png"):
+        assert (tmp_path / "c" / name).read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
+    assert main(["run", str(QUICK), "--out", str(tmp_path / "q"), "-q", *SHORT]) == 0
+    assert not (tmp_path / "q" / "rotors.png").exists()
+    assert not (tmp_path / "q" / "pv.png").exists()

@@ -626,7 +626,7 @@ class IntegratorConfig:
             raise CaseError(source, f"{path}.dt", self.dt, f"must be < t_end = {self.t_end:g}")
 
 
-PLOTS = ("response", "orbit", "spectrum", "bearing_loads", "rotors")
+PLOTS = ("response", "orbit", "spectrum", "bearing_loads", "rotors", "pv")
 
 
 @dataclass(frozen=True)
@@ -636,8 +636,9 @@ class OutputsConfig:
     results: str = _f("run.h5", "", "results file name (HDF5)", "str")
     csv: bool = _f(True, "", "also write the headline table as CSV", "bool")
     plots: list[str] = _f(list(PLOTS), "", "figures to draw: " + ", ".join(PLOTS) +
-                          " (rotors: the pair, housing and contact path; drawn when the case "
-                          "builds a compressor)", "strlist", choices=PLOTS, numeric=False)
+                          " (rotors: the pair, housing and contact path; pv: the chamber's "
+                          "p-V diagram; these two drawn when the case builds a compressor)",
+                          "strlist", choices=PLOTS, numeric=False)
     orbit_station: float = _f(0.0, "m", "axial station of the orbit plot", "float")
 
 

@@ -82,6 +82,8 @@ def test_to_dict_round_trip() -> None:
     ("[excitation]\nforce=[1,2,'a',4,5]\nduration=1e-3\n", "excitation.force[2]", "'a'"),
     ("[geometry]\nsource='generated'\nmale_lobes=4\n", "geometry.female_lobes", "None"),
     ("[outputs]\nplots=['orbit','pie']\n", "outputs.plots", "pie"),
+    ("[thermodynamics]\nmodel='chamber'\nsteps_per_pitch=20\n",
+     "thermodynamics.steps_per_pitch", "20"),
     ("[ports]\nsuction_close=8.0\ndischarge_open=7.0\n", "ports.discharge_open", "7.0"),
 ])
 def test_bad_values_name_file_field_and_value(tmp_path: Path, text: str, path: str,
@@ -349,3 +351,15 @@ def test_section_rule_reaches_the_compressor(tmp_path: Path) -> None:
     with pytest.raises(CaseError, match=r"geometry\.section_rule"):
         load_case(_tabulated(tmp_path, data / "paper1997_male.txt",
                              data / "paper1997_female.txt", 'section_rule = "exact"\n'))
+
+
+def test_steps_per_pitch_reaches_the_chamber_model() -> None:
+    # Oracle: the case wiring -- thermodynamics.steps_per_pitch of examples/air_5_6.toml (240)
+    # is the ChamberModel's; the default is the ChamberModel's own default (60).
+    from screwdyn.model.thermo import ChamberModel
+
+    comp = casefile.build_compressor(load_case(EXAMPLES / "air_5_6.toml"))
+    assert comp.chamber_model.steps_per_pitch == 240
+    cfg = load_case(EXAMPLES / "air_5_6.toml").with_values({"thermodynamics.steps_per_pitch": 60})
+    assert casefile.build_compressor(cfg).chamber_model.steps_per_pitch == 60
+    assert casefile.ThermodynamicsConfig().steps_per_pitch == ChamberModel.steps_per_pitch

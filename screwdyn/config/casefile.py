@@ -542,6 +542,9 @@ class ThermodynamicsConfig:
                                       minimum=0.0)
     oil_temperature: float = _f(313.15, "K", "injected oil temperature", "float", minimum=0.0,
                                 strict=True)
+    steps_per_pitch: int = _f(60, "", "angle steps of the chamber model per male lobe pitch "
+                              "(at least 40; 240 or more where the p-V diagram's detail "
+                              "matters, docs/thermodynamics.md)", "int", minimum=40)
 
     def chamber_model(self, speed: float) -> Any:
         """The :class:`screwdyn.ChamberModel` of this section at male speed (rad/s)."""
@@ -556,7 +559,7 @@ class ThermodynamicsConfig:
                                   self.end_face_clearance),
             flow_coefficient=self.flow_coefficient, blow_holes=self.blow_holes,
             oil_to_gas_mass_ratio=self.oil_to_gas_mass_ratio,
-            oil_temperature=self.oil_temperature)
+            oil_temperature=self.oil_temperature, steps_per_pitch=self.steps_per_pitch)
 
 
 EXCITATIONS = ("impulse", "pulse", "constant", "compression", "none")

@@ -305,6 +305,10 @@ def run_paper(out_dir: str | os.PathLike[str] = "paper-results", *, quick: bool 
         rep.numbers["mean_male_Mz"] = float(np.mean(male[:, 5]))
         rep.numbers["mean_female_Mz"] = float(np.mean(np.asarray(ld.female)[:, 5]))
         comp = compressor()
+        if hasattr(comp, "seal_line") and hasattr(comp, "male"):  # (a real Compressor)
+            plotting.plot_rotor_section(comp, path=out / "fig1_rotors.png",
+                                        title="Fig. 1: screwdyn's 6/7 pair, A = 36 mm")
+            fig["1"] = "fig1_rotors.png"
         vc, pc = getattr(comp, "volume_curve", None), getattr(comp, "pressure_curve", None)
         if vc is not None and pc is not None:
             (_, vol), (_, pres) = vc(), pc()

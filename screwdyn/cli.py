@@ -267,9 +267,11 @@ def cmd_run(args: argparse.Namespace) -> int:
                  "spectrum": lambda p: plotting.plot_spectrum(run, fmax=20000.0, path=p),
                  "bearing_loads": lambda p: plotting.plot_bearing_loads(run, 0, path=p),
                  "rotors": lambda p: plotting.plot_rotor_section(built.compressor, path=p),
-                 "pv": lambda p: plotting.plot_pv(*built.compressor.pv_diagram(), path=p)}
+                 "pv": lambda p: plotting.plot_pv(*built.compressor.pv_diagram(), path=p),
+                 "leakage": lambda p: plotting.plot_leakage(built.compressor.leakage_geometry(),
+                                                            path=p)}
         for name in cfg.outputs.plots:
-            if name in ("rotors", "pv") and built.compressor is None:  # no geometry here
+            if name in ("rotors", "pv", "leakage") and built.compressor is None:  # no geometry
                 continue
             interrupts.check()
             plots[name](folder.stage(f"{name}.png"))

@@ -19,6 +19,7 @@ from .results.analysis import spectrum  # the one spectrum routine; plotting.spe
 __all__ = [
     "plot_bearing_loads",
     "plot_campbell",
+    "plot_leakage",
     "plot_loads_vs_angle",
     "plot_orbit",
     "plot_parameter_study",
@@ -269,6 +270,19 @@ def plot_rotor_section(compressor: Any, male_angle: float = 0.0, *,
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
     ax.set_title(title or f"{nm}/{nf} rotors, A = {big_a * mm:.4g} mm, male angle "
                           f"{np.degrees(a):.4g} deg")
+    return _finish(fig, path)
+
+
+def plot_leakage(leakage: Any, *, path: str | os.PathLike[str] | None = None,
+                 title: str | None = None) -> Any:
+    """Leakage-path geometry of one chamber over its life (a
+    :class:`screwdyn.LeakageGeometry`, ``Compressor.leakage_geometry()``): the seal lengths it
+    shares with its leading neighbour, its blow-hole and port areas, and the gap at each cusp
+    over a male pitch of section angle (:meth:`LeakageGeometry.plot` on three panels)."""
+    fig, axes = _figure(1, 3, height=3.8, width=13.0)
+    leakage.plot(axes[0])
+    if title:
+        fig.suptitle(title)
     return _finish(fig, path)
 
 

@@ -411,11 +411,11 @@ def test_solver_failure_exits_1_with_one_message(tmp_path, capsys):
 
 def test_compressor_case_draws_the_rotors_and_the_pv_diagram(tmp_path: Path) -> None:
     # Oracle: definition (docs/cli.md) -- a case that builds a compressor also writes
-    # rotors.png and pv.png (PNG files); one without (quick.toml) writes neither.
+    # rotors.png, pv.png and leakage.png (PNG files); one without (quick.toml) writes none.
     case = ROOT / "examples" / "compression.toml"
     assert main(["run", str(case), "--out", str(tmp_path / "c"), "-q", *SHORT]) == 0
-    for name in ("rotors.png", "pv.png"):
+    for name in ("rotors.png", "pv.png", "leakage.png"):
         assert (tmp_path / "c" / name).read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
     assert main(["run", str(QUICK), "--out", str(tmp_path / "q"), "-q", *SHORT]) == 0
-    assert not (tmp_path / "q" / "rotors.png").exists()
-    assert not (tmp_path / "q" / "pv.png").exists()
+    for name in ("rotors.png", "pv.png", "leakage.png"):
+        assert not (tmp_path / "q" / name).exists()

@@ -163,3 +163,19 @@ def test_rotor_section_of_the_circular_family() -> None:
     pts = sd.contact_path(comp.seal_line)
     rm = comp.center_distance * 6 / 13
     assert np.min(np.hypot(pts[:, 0] - rm, pts[:, 1])) < 1e-3 * comp.center_distance
+
+
+def test_leakage_plot_draws_the_leakage_geometry(tmp_path: Path) -> None:
+    # Oracle: the drawn data are the LeakageGeometry's arrays (mm, mm^2 against degrees).
+    comp = sd.cases.paper1997_compressor(points_per_lobe=400)
+    lg = comp.leakage_geometry()
+    fig = plotting.plot_leakage(lg, path=tmp_path / "leakage.png")
+    assert (tmp_path / "leakage.png").read_bytes().startswith(PNG)
+    x, y = _line_data(fig, 0, 0)
+    np.testing.assert_allclose(x, np.degrees(lg.psi), rtol=1e-15)
+    np.testing.assert_allclose(y, lg.interlobe * 1e3, rtol=1e-15)
+    x, y = _line_data(fig, 1, 2)
+    np.testing.assert_allclose(y, lg.discharge_area * 1e6, rtol=1e-15)
+    x, y = _line_data(fig, 2, 0)
+    np.testing.assert_allclose(x, np.degrees(lg.rho), rtol=1e-15)
+    np.testing.assert_allclose(y, lg.gap_hp * 1e3, rtol=1e-15)

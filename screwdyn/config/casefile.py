@@ -629,7 +629,7 @@ class IntegratorConfig:
             raise CaseError(source, f"{path}.dt", self.dt, f"must be < t_end = {self.t_end:g}")
 
 
-PLOTS = ("response", "orbit", "spectrum", "bearing_loads", "rotors", "pv")
+PLOTS = ("response", "orbit", "spectrum", "bearing_loads", "rotors", "pv", "leakage")
 
 
 @dataclass(frozen=True)
@@ -640,7 +640,8 @@ class OutputsConfig:
     csv: bool = _f(True, "", "also write the headline table as CSV", "bool")
     plots: list[str] = _f(list(PLOTS), "", "figures to draw: " + ", ".join(PLOTS) +
                           " (rotors: the pair, housing and contact path; pv: the chamber's "
-                          "p-V diagram; these two drawn when the case builds a compressor)",
+                          "p-V diagram; leakage: its leakage paths over its life; these three "
+                          "drawn when the case builds a compressor)",
                           "strlist", choices=PLOTS, numeric=False)
     orbit_station: float = _f(0.0, "m", "axial station of the orbit plot", "float")
 

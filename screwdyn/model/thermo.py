@@ -561,7 +561,8 @@ class LeakageGeometry:
         for name in ("interlobe", "male_tip", "female_tip", "end_face"):
             a.plot(deg, getattr(self, name) * 1e3, label=name)
         a.set_xlabel("chamber angle psi (deg)")
-        a.set_ylabel("seal length shared with the leading chamber (mm)")
+        a.set_ylabel("seal length (mm)")
+        a.set_title("shared with the leading chamber", fontsize=9)
         a.legend()
         b.plot(deg, self.blow_hole * 1e6, label="blow-hole")
         b.plot(deg, self.suction_area * 1e6, label="suction port")

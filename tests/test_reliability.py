@@ -98,6 +98,30 @@ def test_one_run_owns_an_output_folder(tmp_path: Path) -> None:
     assert main(["run", str(QUICK), "--out", str(tmp_path), "-q", *SHORT]) == 0
 
 
+def test_an_interrupted_command_leaves_no_temporary(tmp_path: Path) -> None:
+    # Oracle: behaviour -- the race the random-signal test below once hit: a signal right
+    # after tempfile.mkstemp, before atomic_path's clean-up guards the file, left
+    # "..run.XXXXXXXX.tmp.h5.XXXXXXXX.tmp" (the atomic temporary of a staged output).  An
+    # OutputFolder left without commit removes the temporaries of its folder and subfolders;
+    # other files stay; after a commit nothing is touched.
+    (tmp_path / "cases").mkdir()
+    keep = tmp_path / "notes.txt"
+    keep.write_text("mine")
+    with pytest.raises(KeyboardInterrupt), OutputFolder(tmp_path, ("cases",)) as folder:
+        staged = folder.stage("run.h5")
+        (tmp_path / f".{staged.name}.j6_e4w6r.tmp").write_bytes(b"x")
+        (tmp_path / "cases" / ".0123.h5.abcdefgh.tmp").write_bytes(b"x")
+        raise KeyboardInterrupt
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cases", "notes.txt"]
+    assert list((tmp_path / "cases").iterdir()) == []
+    with OutputFolder(tmp_path) as folder:
+        folder.stage("run.csv").write_text("a")
+        folder.commit()
+        (tmp_path / ".late.h5.abcdefgh.tmp").write_bytes(b"x")  # after the commit: untouched
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".late.h5.abcdefgh.tmp", "cases",
+                                                           "notes.txt", "run.csv"]
+
+
 def test_stale_temporary_files_are_removed_by_the_next_run(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     # Oracle: file names -- the temporaries an interrupted write leaves (atomic_path's

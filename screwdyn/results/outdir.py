@@ -168,6 +168,11 @@ class OutputFolder:
     def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
                  tb: TracebackType | None) -> None:
         self.discard()
+        if not self._committed:
+            # a signal between a temporary's creation and the clean-up that guards it (inside
+            # tempfile.mkstemp, say) leaves it behind: the folder is still ours, remove it now
+            for sub in ("", *self.subfolders):
+                remove_stale_temporaries(self.path / sub)
         if self._fd is not None:
             # unlink while still holding the lock (a waiting process re-checks the inode)
             with contextlib.suppress(OSError):

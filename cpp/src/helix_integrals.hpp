@@ -44,7 +44,7 @@ inline std::array<double, 5> paper_coefficients(double w, double R, double Rp, d
 // Eqs (7)-(12) integrated exactly along one helical segment of a table point with section
 // coefficients b (paper_coefficients or the polygon's) at pressure p, added to out.
 inline void add_segment(double* out, double p, const double* b, const End& a,
-                             const End& e) {
+                        const End& e) {
   const double S1 = e.is - a.is, C1 = e.ic - a.ic, Zs = e.izs - a.izs, Zc = e.izc - a.izc,
                Z0 = e.iz - a.iz;
   out[0] += -p * (b[0] * S1 + b[1] * C1);
@@ -57,7 +57,7 @@ inline void add_segment(double* out, double p, const double* b, const End& a,
 
 // Composite trapezoid (eqs 16-17) along z for one segment, m intervals.
 inline void add_segment_trap(double* out, double p, const double* b, double kappa,
-                                  double ga, double za, double zb, int m) {
+                             double ga, double za, double zb, int m) {
   const double h = (zb - za) / m;
   for (int k = 0; k <= m; ++k) {
     const double z = za + k * h, g = ga + kappa * (z - za);

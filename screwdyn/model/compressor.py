@@ -234,9 +234,10 @@ class Compressor:
         (default; eqs 12, 14, 16: the trapezoid weight w with R and eq 14's dR/dtheta) or
         ``"polygon"`` (each point's cell of the tabulated polygon, from mid-segment to
         mid-segment: its chord and its exact torque ``(|m+|^2 - |m-|^2)/2``).  The two agree to
-        the tables' resolution on smooth sections; where the profile is near radial (the
-        ``"cycloidal"`` family's flank feet and female walls, the circular female's wall) the
-        paper's derivative is not (docs/loads.md, "Section rule"): use ``"polygon"`` there.
+        the tables' resolution on smooth sections; where the profile is near radial (steps or
+        walls of a CAD table, the circular female's wall) eq 14's difference quotient is not a
+        derivative and the paper's rule errs (docs/loads.md, "Section rule"): use
+        ``"polygon"`` there.
     chamber_model : ChamberModel, optional
         None (default): the paper's polytropic pressure curve.  Otherwise the chamber model
         (docs/thermodynamics.md) gives the pressure curve, and with it the compression loads
